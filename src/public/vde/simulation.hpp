@@ -21,6 +21,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "vde/driver_inputs.hpp"
 #include "vde/vehicle_settings.hpp"
@@ -62,12 +63,32 @@ struct SimulationConfig {
     SolverKind solver = SolverKind::dantzig; // ODE only
     int solver_iterations = 50;   // QuickStep iterations per step (ODE only)
     std::uint32_t seed = 1;       // seeds ODE's global random generator (QuickStep's shuffle; ODE only)
+    // collision_events() lists a contact that carried at least this normal impulse in a step,
+    // and every contact that began, N·s, >= 0. Tyre contacts with the road are never events.
+    double collision_event_impulse_n_s = 1.0;
 };
 
 // A car's handle. Generational: the low 20 bits are a slot, the bits above count how often the
 // slot was reused, so an id kept after remove_vehicle never names the car added after it. The
 // first car added to a simulation is 0, the second 1, and so on until a removal.
 using VehicleId = int;
+
+// What a vehicle touched in the last step (Simulation::collision_events). One event per pair of
+// touching parts, however many contact points they share.
+enum class ContactOther { terrain, object, vehicle };
+struct CollisionEvent {
+    VehicleId vehicle = -1;
+    int vehicle_part = -1;           // -1: the body; k >= 0: wheel k (vde/vehicle_state.hpp order)
+    ContactOther other = ContactOther::terrain;
+    int other_id = -1;               // object: index into WorldSettings::objects; vehicle: its VehicleId
+    int other_part = -1;             // vehicle: its part, as vehicle_part; otherwise -1
+    Vec3 point_m;                    // impulse-weighted mean of the contact points, world frame, m
+    Vec3 normal;                     // unit, from the other party into the vehicle, world frame
+    double impulse_n_s = 0.0;        // normal impulse on the vehicle's part over the step, N·s (>= 0)
+    Vec3 impulse_vector_n_s;         // whole contact impulse on the vehicle's part (normal and friction), N·s
+    double relative_speed_m_s = 0.0; // approach speed along the normal before the step, m/s (> 0 closing)
+    bool began = false;              // the two parts did not touch in the step before
+};
 
 class Simulation {
 public:
@@ -119,6 +140,16 @@ public:
     // range [0.1, 100] m/s²; the analytic model refuses (std::invalid_argument). Cars added later
     // still take their static loads from the world's gravity_m_s2.
     void set_gravity(const Vec3& gravity_m_s2);
+
+    // The contacts of the last step() between a car's body or wheels and anything but the road
+    // under its tyres (config.collision_event_impulse_n_s). A car against another car is one
+    // event, named by the car with the lower id. The analytic model has no bodywork: none.
+    const std::vector<CollisionEvent>& collision_events() const;
+
+    // The world's objects (WorldSettings::objects, ids are indices): where each is now. Static
+    // ones stay where they were placed; props move, and fall asleep once settled.
+    int object_count() const;
+    ObjectState object_state(int object_id) const;
 
 private:
     struct Impl;

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "vde/world_objects.hpp"
+
 namespace vde {
 
 enum class TerrainKind { flat_plane, flat_trimesh, heightmap };
@@ -35,6 +37,9 @@ struct WorldSettings {
     double slope_grade = 0.0;    // extra rise per run along +x added to every kind, dimensionless
                                  // (files: plane and flat_trimesh; in code: make_slope_world)
     std::vector<FixedBox> fixed_boxes; // code only; empty for every world file
+    std::vector<Material> materials;   // [[materials]]; objects name theirs
+    std::vector<WorldObject> objects;  // [[objects]], then every [[scatter]] drawn out (load_world
+                                       // expands them, so the list is all there is); ids are indices
 };
 
 // A uniform incline, built in code for tests: a flat trimesh tilted about world y so that it
