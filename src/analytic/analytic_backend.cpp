@@ -20,7 +20,14 @@ public:
         : world_(world), config_(config), ground_(world_) {
         if (!world.fixed_boxes.empty())
             throw std::invalid_argument("the analytic model has no bodywork to meet fixed boxes: use the ODE model");
+        if (!world.objects.empty())
+            throw std::invalid_argument("the analytic model has no bodywork to meet the world's " +
+                                        std::to_string(world.objects.size()) +
+                                        " objects: use the ODE model, or a world without [[objects]] and [[scatter]]");
     }
+    const std::vector<CollisionEvent>& collision_events() const override { return no_events_; }
+    int object_count() const override { return 0; }
+    ObjectState object_state(int) const override { return {}; }
 
     int add_vehicle(const VehicleSettings& settings, const Pose& pose) override {
         vehicles_.push_back(std::make_unique<analytic::AnalyticVehicle>(settings, ground_, world_, config_.step_s, pose));
@@ -53,6 +60,7 @@ public:
     }
 
 private:
+    std::vector<CollisionEvent> no_events_; // the report's cars touch nothing
     analytic::AnalyticVehicle& vehicle(int index) const {
         if (index < 0 || index >= static_cast<int>(vehicles_.size()) || !vehicles_[static_cast<std::size_t>(index)])
             throw std::out_of_range("vde::Simulation: no vehicle with index " + std::to_string(index));

@@ -37,6 +37,45 @@ private:
     std::string file_;
 };
 
+void check_object(const WorldCheck& c, const WorldSettings& w, std::size_t k) {
+    namespace r = io::world_range;
+    const WorldObject& o = w.objects[k];
+    const std::string key = "objects[" + std::to_string(k + 1) + "].";
+    auto range = [&](const char* name, double v, const r::Range& rr) { c.range((key + name).c_str(), v, rr); };
+    range("x_m", o.x_m, r::object_place);
+    range("y_m", o.y_m, r::object_place);
+    range("z_m", o.z_m, r::object_lift);
+    if (!(std::abs(o.yaw_rad) <= 2.0 * 3.141592653589793 + 1e-9))
+        c.fail(key + "yaw_deg", "expected a finite heading in [-360, 360] degrees");
+    if (o.material < 0 || o.material >= static_cast<int>(w.materials.size()))
+        c.fail(key + "material", "material index " + std::to_string(o.material) + " names none of the world's " +
+                                     std::to_string(w.materials.size()) + " materials");
+    switch (o.shape) {
+    case ObjectShape::box:
+    case ObjectShape::rock:
+    case ObjectShape::ramp:
+        range("size_x_m", o.size_x_m, r::object_size);
+        range("size_y_m", o.size_y_m, r::object_size);
+        range("size_z_m", o.size_z_m, r::object_size);
+        break;
+    case ObjectShape::tree: range("crown_radius_m", o.crown_radius_m, r::object_radius); [[fallthrough]];
+    case ObjectShape::cylinder:
+    case ObjectShape::cone: range("height_m", o.height_m, r::object_size); [[fallthrough]];
+    case ObjectShape::sphere: range("radius_m", o.radius_m, r::object_radius); break;
+    case ObjectShape::mesh:
+        if (o.mesh.empty()) c.fail(key + "mesh", "expected the path of an OBJ, glTF or FBX file");
+        range("mesh_scale", o.mesh_scale, r::mesh_scale);
+        break;
+    default: c.fail(key + "shape", "unknown shape " + std::to_string(static_cast<int>(o.shape)));
+    }
+    const bool can_move = o.shape == ObjectShape::box || o.shape == ObjectShape::cylinder ||
+                          o.shape == ObjectShape::sphere || o.shape == ObjectShape::cone;
+    if (o.mass_kg != 0.0) {
+        if (!can_move) c.fail(key + "mass_kg", "only box, cylinder, sphere and cone props can move (0 for static)");
+        range("mass_kg", o.mass_kg, r::prop_mass);
+    }
+}
+
 } // namespace
 
 void validate_world(const WorldSettings& w) {
@@ -85,6 +124,16 @@ void validate_world(const WorldSettings& w) {
         c.range((key + "size_z_m").c_str(), b.size_z_m, size);
         c.range((key + "friction").c_str(), b.friction, r::body_friction);
     }
+    for (std::size_t k = 0; k < w.materials.size(); ++k) {
+        const Material& m = w.materials[k];
+        const std::string key = "materials[" + std::to_string(k + 1) + "].";
+        if (m.name.empty()) c.fail(key + "name", "expected a non-empty material name");
+        c.range((key + "friction").c_str(), m.friction, r::material_friction);
+        c.range((key + "restitution").c_str(), m.restitution, r::restitution);
+    }
+    if (static_cast<long long>(w.objects.size()) > r::max_objects)
+        c.fail("objects", "at most " + std::to_string(r::max_objects) + " objects in a world");
+    for (std::size_t k = 0; k < w.objects.size(); ++k) check_object(c, w, k);
 }
 
 } // namespace vde

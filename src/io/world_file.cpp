@@ -10,6 +10,7 @@
 #include "core/terrain_budget.hpp"
 #include "io/toml_overrides.hpp"
 #include "io/toml_reader.hpp"
+#include "io/world_objects_file.hpp"
 #include "io/world_ranges.hpp"
 #include "vde/files.hpp"
 
@@ -138,6 +139,7 @@ WorldSettings load_world(const std::string& path, const FileOverrides& overrides
     w.body_friction = number(env, "body_friction", world_range::body_friction);
     env.finish();
 
+    io::read_world_objects(top, path, w);
     top.finish();
     return w;
 }

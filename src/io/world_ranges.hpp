@@ -23,3 +23,24 @@ inline constexpr Range friction_scale{0.0, 5.0, "grip relative to dry asphalt"};
 inline constexpr Range body_friction{0.0, 2.0, "friction coefficient of bodywork sliding on the ground"};
 
 } // namespace vde::io::world_range
+
+namespace vde::io::world_range {
+
+// Objects ([[materials]], [[objects]], [[scatter]]).
+inline constexpr Range material_friction{0.0, 2.0, "friction coefficient against a friction-1 surface"};
+inline constexpr Range restitution{0.0, 1.0, "coefficient of restitution"};
+inline constexpr Range object_place{-100000.0, 100000.0, "an object's position, m"};
+inline constexpr Range object_lift{-100.0, 1000.0, "an object's base height above the terrain, m"};
+inline constexpr Range object_yaw_deg{-360.0, 360.0, "heading, degrees"};
+inline constexpr Range object_size{0.01, 1000.0, "an object's size, m"};
+inline constexpr Range object_radius{0.01, 100.0, "a radius, m"};
+// A 40 t prop is a bus; a 0.1 kg one is lighter than a cone and makes the contacts stiff.
+inline constexpr Range prop_mass{0.1, 40000.0, "a prop's mass, kg"};
+inline constexpr Range mesh_scale{1e-4, 1e4, "metres per model unit"};
+inline constexpr Range scatter_density{0.0, 10000.0, "objects per hectare"};
+inline constexpr Range size_jitter{0.0, 0.9, "relative size spread"};
+inline constexpr Range keep_out{0.0, 10000.0, "clear radius around the start point, m"};
+// Bounds the memory and the build time of a world (each object is a few geoms).
+inline constexpr long long max_objects = 100000;
+
+} // namespace vde::io::world_range

@@ -57,7 +57,7 @@ struct OdeVehicle::Wheel {
 };
 
 OdeVehicle::OdeVehicle(const VehicleSettings& settings, const StepEnvironment& env, dSpaceID parent,
-                       const Pose& pose)
+                       const Pose& pose, int index)
     : settings_(settings), core_(std::make_unique<core::VehicleCore>(settings_, env.step_s)) {
     const double g = env.settings->gravity_m_s2;
     const auto& body = settings_.body;
@@ -126,6 +126,9 @@ OdeVehicle::OdeVehicle(const VehicleSettings& settings, const StepEnvironment& e
     const double box_h = body.height_m - body.ride_height_m;
     chassis_geom_ = dCreateBox(space_, body.length_m, body.width_m, box_h);
     dGeomSetBody(chassis_geom_, chassis_);
+    tags_.resize(1 + static_cast<std::size_t>(n));
+    tags_[0] = {ContactOther::vehicle, index, -1};
+    dGeomSetData(chassis_geom_, &tags_[0]);
     const Vec3 box_centre{settings_.front_axle().position_x_m + body.front_overhang_m - 0.5 * body.length_m, 0.0,
                           body.ride_height_m + 0.5 * box_h};
     const Vec3 off = box_centre - sprung_cg_m_;
@@ -158,6 +161,8 @@ OdeVehicle::OdeVehicle(const VehicleSettings& settings, const StepEnvironment& e
 
         w->geom = dCreateCylinder(space_, a.wheel_radius_m, a.wheel_width_m);
         dGeomSetBody(w->geom, w->body);
+        tags_[1 + static_cast<std::size_t>(i)] = {ContactOther::vehicle, index, i};
+        dGeomSetData(w->geom, &tags_[1 + static_cast<std::size_t>(i)]);
         dMatrix3 rot;
         dRFromAxisAndAngle(rot, 1, 0, 0, std::numbers::pi / 2); // cylinder's z onto the axle (body y)
         dGeomSetOffsetRotation(w->geom, rot);
@@ -361,8 +366,17 @@ void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
         w.has_contact_joint = false;
         const Vec3 centre = to_vec(dBodyGetPosition(w.body));
         const Vec3 axle_dir = body_axis(w.body, 1);
-        const auto contact =
-            find_wheel_contact(w.geom, env.terrain->geom(), centre, axle_dir, axle(i).wheel_radius_m);
+        auto contact = find_wheel_contact(w.geom, env.terrain->geom(), centre, axle_dir, axle(i).wheel_radius_m);
+        dGeomID ground = env.terrain->geom();
+        if (env.objects)
+            for (const WorldObjects::Drivable& d : env.objects->drivable()) {
+                // A ramp is ground too: the tyre stands on whichever surface it sinks into deepest.
+                const auto on_ramp = find_wheel_contact(w.geom, d.geom, centre, axle_dir, axle(i).wheel_radius_m);
+                if (on_ramp && (!contact || on_ramp->depth > contact->depth)) {
+                    contact = on_ramp;
+                    ground = d.geom;
+                }
+            }
         if (!contact) continue;
         const Vec3 n = contact->normal;
         w.contact_normal = n;
@@ -404,7 +418,7 @@ void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
         set_dvec(c.fdir1, w.forward);
         c.geom.depth = contact->depth;
         c.geom.g1 = w.geom;
-        c.geom.g2 = env.terrain->geom();
+        c.geom.g2 = ground;
         dJointID j = dJointCreateContact(env.world, env.contacts, &c);
         dJointAttach(j, w.body, nullptr);
         dJointSetFeedback(j, &w.feedback);
@@ -425,6 +439,7 @@ void OdeVehicle::add_body_contacts(const StepEnvironment& env) {
         c.geom = raw[i];
         dJointID j = dJointCreateContact(env.world, env.contacts, &c);
         dJointAttach(j, chassis_, nullptr);
+        if (env.log) env.log->record(j, c.geom, &tags_[0], nullptr);
     }
 }
 

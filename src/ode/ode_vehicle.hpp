@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "core/vehicle_core.hpp"
+#include "ode/contact_log.hpp"
 #include "ode/terrain.hpp"
+#include "ode/world_objects.hpp"
 #include "vde/driver_inputs.hpp"
 #include "vde/vehicle_settings.hpp"
 #include "vde/vehicle_state.hpp"
@@ -24,11 +26,15 @@ struct StepEnvironment {
     const Terrain* terrain;
     const WorldSettings* settings;
     double step_s;
+    ContactLog* log;             // records the body's contacts with the ground (events)
+    const WorldObjects* objects; // ramps the tyres drive on
 };
 
 class OdeVehicle {
 public:
-    OdeVehicle(const VehicleSettings& settings, const StepEnvironment& env, dSpaceID space, const Pose& pose);
+    // index: the backend's number for the car, which its geoms' PartyTags carry.
+    OdeVehicle(const VehicleSettings& settings, const StepEnvironment& env, dSpaceID space, const Pose& pose,
+               int index);
     ~OdeVehicle();
     OdeVehicle(const OdeVehicle&) = delete;
     OdeVehicle& operator=(const OdeVehicle&) = delete;
@@ -78,6 +84,7 @@ private:
     std::vector<dJointID> axle_locks_; // one per locked-differential axle: its wheels' common spin
     std::vector<core::WheelSample> samples_;
     VehicleState state_;
+    std::vector<PartyTag> tags_; // [0] the body, [1 + k] wheel k; sized once, geoms point at them
     Vec3 last_velocity_;
     double time_s_ = 0.0;
     long long steps_ = 0;

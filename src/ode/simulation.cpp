@@ -2,6 +2,7 @@
 // vde::Simulation itself (the clock and the choice of model) is src/sim/simulation.cpp; every
 // ODE call here is made in the same order as before the models were split, so results are
 // bit-identical.
+#include <array>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -9,10 +10,12 @@
 
 #include <ode/ode.h>
 
+#include "ode/contact_log.hpp"
 #include "ode/fixed_boxes.hpp"
 #include "ode/ode_context.hpp"
 #include "ode/ode_vehicle.hpp"
 #include "ode/terrain.hpp"
+#include "ode/world_objects.hpp"
 #include "sim/backend.hpp"
 #include "vde/files.hpp"
 
@@ -54,9 +57,15 @@ public:
     const VehicleSettings& settings(int index) const override { return vehicle(index).settings(); }
     double terrain_height(double x, double y) const override { return terrain_->height(x, y); }
     void set_gravity(const Vec3& g) override { dWorldSetGravity(world_, g.x, g.y, g.z); }
+    const std::vector<CollisionEvent>& collision_events() const override { return events_; }
+    int object_count() const override { return objects_->count(); }
+    ObjectState object_state(int id) const override { return objects_->state(id); }
 
 private:
-    ode::StepEnvironment env() const { return {world_, contacts_, terrain_.get(), &world_settings_, config_.step_s}; }
+    ode::StepEnvironment env() const {
+        return {world_, contacts_, terrain_.get(), &world_settings_, config_.step_s, &log_, objects_.get()};
+    }
+    void collide_cars_with_each_other();
     ode::OdeVehicle& vehicle(int index) const {
         if (index < 0 || index >= static_cast<int>(vehicles_.size()) || !vehicles_[static_cast<std::size_t>(index)])
             throw std::out_of_range("vde::Simulation: no vehicle with index " + std::to_string(index));
@@ -70,6 +79,12 @@ private:
     dJointGroupID contacts_ = nullptr;
     std::unique_ptr<ode::Terrain> terrain_;
     std::unique_ptr<ode::FixedBoxes> boxes_;
+    std::unique_ptr<ode::WorldObjects> objects_;
+    // Every car's own space sits in this one, so one broadphase pass finds the cars whose
+    // boxes overlap instead of a test of every pair.
+    dSpaceID car_spaces_ = nullptr;
+    mutable ode::ContactLog log_; // mutable: env() hands it to the cars, which add to it while stepping
+    std::vector<CollisionEvent> events_;
     std::vector<std::unique_ptr<ode::OdeVehicle>> vehicles_;
     unsigned long rng_state_ = 0;
     // This world's own threading implementation: ODE's default one is a single object that all
@@ -92,13 +107,19 @@ OdeBackend::OdeBackend(const WorldSettings& world, const SimulationConfig& confi
     dWorldSetQuickStepNumIterations(world_, config.solver_iterations);
     dWorldSetAutoDisableFlag(world_, 0);
     space_ = dHashSpaceCreate(nullptr);
+    car_spaces_ = dHashSpaceCreate(nullptr);
+    dSpaceSetCleanup(car_spaces_, 0); // each car destroys its own space
     contacts_ = dJointGroupCreate(0);
     try {
         const std::lock_guard lock(ode::shared_state_mutex()); // a trimesh geom is made
         terrain_ = std::make_unique<ode::Terrain>(world, space_);
         boxes_ = std::make_unique<ode::FixedBoxes>(world, space_);
+        objects_ = std::make_unique<ode::WorldObjects>(world, world_, *terrain_);
     } catch (...) { // a bad heightmap: the destructor will not run, so free what exists
+        boxes_.reset();
+        terrain_.reset();
         dJointGroupDestroy(contacts_);
+        dSpaceDestroy(car_spaces_);
         dSpaceDestroy(space_);
         dWorldSetStepThreadingImplementation(world_, nullptr, nullptr);
         dWorldDestroy(world_);
@@ -115,10 +136,12 @@ OdeBackend::~OdeBackend() {
     {
         const std::lock_guard lock(ode::shared_state_mutex()); // trimesh geoms go
         vehicles_.clear();
+        objects_.reset();
         boxes_.reset();
         terrain_.reset();
         if (contacts_) dJointGroupDestroy(contacts_);
         if (space_) dSpaceDestroy(space_);
+        if (car_spaces_) dSpaceDestroy(car_spaces_);
     }
     if (world_) {
         dWorldSetStepThreadingImplementation(world_, nullptr, nullptr);
@@ -130,7 +153,8 @@ OdeBackend::~OdeBackend() {
 int OdeBackend::add_vehicle(const VehicleSettings& settings, const Pose& pose) {
     ode::ensure_ode_initialised();
     const std::lock_guard lock(ode::shared_state_mutex()); // its geoms meet the trimesh
-    vehicles_.push_back(std::make_unique<ode::OdeVehicle>(settings, env(), space_, pose));
+    const int index = static_cast<int>(vehicles_.size());
+    vehicles_.push_back(std::make_unique<ode::OdeVehicle>(settings, env(), car_spaces_, pose, index));
     return static_cast<int>(vehicles_.size() - 1);
 }
 
@@ -139,7 +163,7 @@ void OdeBackend::teleport(int index, const Pose& pose, double forward_speed_m_s)
     ode::ensure_ode_initialised();
     {
         const std::lock_guard lock(ode::shared_state_mutex());
-        auto fresh = std::make_unique<ode::OdeVehicle>(old.settings(), env(), space_, pose);
+        auto fresh = std::make_unique<ode::OdeVehicle>(old.settings(), env(), car_spaces_, pose, index);
         fresh->continue_from(old);
         vehicles_[static_cast<std::size_t>(index)] = std::move(fresh);
     }
@@ -149,31 +173,16 @@ void OdeBackend::teleport(int index, const Pose& pose, double forward_speed_m_s)
 void OdeBackend::step() {
     ode::ensure_ode_initialised(); // a simulation may move to another thread between steps
     std::unique_lock shared(ode::shared_state_mutex()); // the collision phase: see ode_context.hpp
+    log_.begin_step();
     const ode::StepEnvironment e = env();
     for (auto& v : vehicles_)
         if (v) {
             v->prepare_step(e);
             boxes_->collide(v->space(), world_, contacts_);
+            objects_->collide_car(v->space(), log_, contacts_);
         }
-    // Cars against each other: plain bodywork contacts.
-    for (std::size_t a = 0; a < vehicles_.size(); ++a)
-        for (std::size_t b = a + 1; b < vehicles_.size(); ++b) {
-            if (!vehicles_[a] || !vehicles_[b]) continue;
-            struct Ctx { const ode::StepEnvironment* env; } ctx{&e};
-            dSpaceCollide2(reinterpret_cast<dGeomID>(vehicles_[a]->space()),
-                           reinterpret_cast<dGeomID>(vehicles_[b]->space()), &ctx,
-                           [](void* data, dGeomID g1, dGeomID g2) {
-                               auto* c = static_cast<Ctx*>(data);
-                               dContact contact[4];
-                               const int n = dCollide(g1, g2, 4, &contact[0].geom, sizeof(dContact));
-                               for (int i = 0; i < n; ++i) {
-                                   contact[i].surface.mode = dContactApprox1;
-                                   contact[i].surface.mu = 0.5;
-                                   dJointID j = dJointCreateContact(c->env->world, c->env->contacts, &contact[i]);
-                                   dJointAttach(j, dGeomGetBody(g1), dGeomGetBody(g2));
-                               }
-                           });
-        }
+    objects_->collide_props(*terrain_, log_, contacts_);
+    collide_cars_with_each_other();
     if (config_.solver == SolverKind::quickstep) {
         // QuickStep draws from the global generator: keep the lock, and swap this simulation's
         // own generator state in and out, so it repeats whatever else runs.
@@ -187,7 +196,32 @@ void OdeBackend::step() {
     }
     for (auto& v : vehicles_)
         if (v) v->finish_step(e);
+    log_.collect(config_.step_s, config_.collision_event_impulse_n_s, events_);
     dJointGroupEmpty(contacts_);
+}
+
+void OdeBackend::collide_cars_with_each_other() {
+    if (vehicles_.size() < 2) return;
+    struct Ctx {
+        ode::ContactLog* log;
+        dWorldID world;
+        dJointGroupID contacts;
+        ode::ContactMaterial body;
+    } ctx{&log_, world_, contacts_, objects_->bodywork()};
+    // First the car spaces whose boxes overlap, then the parts of each such pair.
+    dSpaceCollide(car_spaces_, &ctx, [](void* data, dGeomID a, dGeomID b) {
+        dSpaceCollide2(a, b, data, [](void* d, dGeomID g1, dGeomID g2) {
+            auto* c = static_cast<Ctx*>(d);
+            std::array<dContactGeom, 4> raw{};
+            const int n = dCollide(g1, g2, static_cast<int>(raw.size()), raw.data(), sizeof(dContactGeom));
+            const auto* t1 = static_cast<const ode::PartyTag*>(dGeomGetData(g1));
+            const auto* t2 = static_cast<const ode::PartyTag*>(dGeomGetData(g2));
+            // Bodywork against bodywork, or a tyre (rubber, the reference material) against either.
+            const ode::ContactMaterial m1 = t1->part < 0 ? c->body : ode::tyre_rubber;
+            const ode::ContactMaterial m2 = t2->part < 0 ? c->body : ode::tyre_rubber;
+            for (int i = 0; i < n; ++i) c->log->add(c->world, c->contacts, raw[i], t1, t2, m1, m2);
+        });
+    });
 }
 
 } // namespace

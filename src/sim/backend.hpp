@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "vde/simulation.hpp"
 
@@ -26,6 +27,10 @@ public:
     virtual double terrain_height(double x, double y) const = 0;
     // The gravity vector from now on, m/s² (already checked).
     virtual void set_gravity(const Vec3& gravity_m_s2) = 0;
+    // The last step's events, with backend vehicle numbers (Simulation turns them into ids).
+    virtual const std::vector<CollisionEvent>& collision_events() const = 0;
+    virtual int object_count() const = 0;
+    virtual ObjectState object_state(int object_id) const = 0; // id already checked
 };
 
 // Both take an already checked config (step_s in range).

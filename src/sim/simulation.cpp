@@ -27,6 +27,8 @@ struct Simulation::Impl {
     };
     std::vector<Slot> slots;
     std::vector<int> free_slots; // reused last-freed first
+    std::vector<VehicleId> id_of_backend; // the public id of each backend car number
+    std::vector<CollisionEvent> events;   // the last step's, with public ids
 
     static int slot_of(VehicleId id) { return id & ((1 << slot_bits) - 1); }
     static int generation_of(VehicleId id) { return id >> slot_bits; }
@@ -56,7 +58,10 @@ struct Simulation::Impl {
             slots.push_back({});
         }
         slots[slot].backend = backend_index;
-        return slot | (slots[slot].generation << slot_bits);
+        const VehicleId id = slot | (slots[slot].generation << slot_bits);
+        if (backend_index >= static_cast<int>(id_of_backend.size())) id_of_backend.resize(static_cast<std::size_t>(backend_index) + 1, -1);
+        id_of_backend[static_cast<std::size_t>(backend_index)] = id;
+        return id;
     }
     void release(VehicleId id) {
         Slot& s = slots[slot_of(id)];
@@ -126,6 +131,23 @@ void Simulation::set_inputs(VehicleId id, const DriverInputs& inputs) {
 void Simulation::step() {
     impl_->backend->step();
     ++impl_->steps;
+    impl_->events = impl_->backend->collision_events();
+    for (CollisionEvent& e : impl_->events) {
+        e.vehicle = impl_->id_of_backend[static_cast<std::size_t>(e.vehicle)];
+        if (e.other == ContactOther::vehicle) e.other_id = impl_->id_of_backend[static_cast<std::size_t>(e.other_id)];
+    }
+}
+
+const std::vector<CollisionEvent>& Simulation::collision_events() const { return impl_->events; }
+
+int Simulation::object_count() const { return impl_->backend->object_count(); }
+
+ObjectState Simulation::object_state(int object_id) const {
+    if (object_id < 0 || object_id >= object_count())
+        throw std::invalid_argument("vde::Simulation::object_state: no object with id " + std::to_string(object_id) +
+                                    ": expected 0 to " + std::to_string(object_count() - 1) +
+                                    " (an index into WorldSettings::objects)");
+    return impl_->backend->object_state(object_id);
 }
 
 double Simulation::time() const { return static_cast<double>(impl_->steps) * impl_->config.step_s; }

@@ -1,0 +1,59 @@
+// The world's objects (WorldSettings::objects) as ODE geoms: static obstacles in a quadtree
+// space, which a car's few geoms query cheaply however many trees stand elsewhere, and dynamic
+// props as bodies that fall asleep once settled (then they cost nothing until something hits
+// them). Every contact goes through the ContactLog, with the two materials combined.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <ode/ode.h>
+
+#include "ode/contact_log.hpp"
+#include "ode/terrain.hpp"
+#include "vde/world_settings.hpp"
+
+namespace vde::ode {
+
+class WorldObjects {
+public:
+    WorldObjects(const WorldSettings& world, dWorldID ode_world, const Terrain& terrain);
+    ~WorldObjects();
+    WorldObjects(const WorldObjects&) = delete;
+    WorldObjects& operator=(const WorldObjects&) = delete;
+
+    // This step's contacts between a car (its space, whose geoms carry PartyTags) and every
+    // object near it. Wheels do not touch ramps here: their tyres drive on them.
+    void collide_car(dSpaceID car, ContactLog& log, dJointGroupID contacts) const;
+    // This step's contacts of the awake props with the terrain, the static objects and the other props.
+    void collide_props(const Terrain& terrain, ContactLog& log, dJointGroupID contacts) const;
+
+    int count() const { return static_cast<int>(objects_.size()); }
+    ObjectState state(int id) const;
+
+    // The ramps' triangle meshes, which the tyres take as ground, with the surface each gives.
+    struct Drivable {
+        dGeomID geom;
+        int surface; // index into WorldSettings::surfaces, -1 the base surface
+    };
+    const std::vector<Drivable>& drivable() const { return drivable_; }
+    // What a car's body and wheels are made of, against the objects.
+    ContactMaterial bodywork() const { return bodywork_; }
+
+private:
+    struct Built;
+    void collide_pair(dGeomID a, dGeomID b, ContactLog& log, dJointGroupID contacts) const;
+    ContactMaterial material_of(const PartyTag* tag) const;
+
+    dWorldID world_;
+    std::vector<WorldObject> objects_;
+    std::vector<Material> materials_;
+    ContactMaterial bodywork_;
+    std::vector<std::unique_ptr<Built>> built_; // one per object
+    std::vector<Drivable> drivable_;
+    std::vector<int> props_;                    // object ids of the dynamic ones
+    dSpaceID static_space_ = nullptr;
+    dSpaceID prop_space_ = nullptr;
+};
+
+} // namespace vde::ode
