@@ -2,8 +2,10 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# Static collision meshes of world objects (OBJ, glTF, FBX).
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 find_package(tomlplusplus 3 REQUIRED)
-# The libraries need only ODE, stb and toml++; CLI11 is for the `vde` tool and the demo.
+# The libraries need only ODE, stb, assimp and toml++; CLI11 is for the `vde` tool and the demo.
 if(VDE_BUILD_CLI OR VDE_BUILD_DEMO)
   find_package(CLI11 QUIET CONFIG)
   if(NOT CLI11_FOUND AND NOT TARGET CLI11::CLI11)

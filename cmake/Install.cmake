@@ -29,10 +29,10 @@ install(FILES ${PROJECT_BINARY_DIR}/VDEConfig.cmake ${PROJECT_BINARY_DIR}/VDECon
 # pkg-config: a static libvde needs ODE, stb and toml++ on the link line too; a shared one has them
 # as its own dependencies (Requires.private).
 if(VDE_SHARED)
-  set(VDE_PC_REQUIRES_PRIVATE "ode stb tomlplusplus")
+  set(VDE_PC_REQUIRES_PRIVATE "ode stb assimp tomlplusplus")
   set(VDE_PC_REQUIRES "")
 else()
-  set(VDE_PC_REQUIRES "ode stb tomlplusplus")
+  set(VDE_PC_REQUIRES "ode stb assimp tomlplusplus")
   set(VDE_PC_REQUIRES_PRIVATE "")
 endif()
 # The prefix is found from the .pc file's own place, so `cmake --install --prefix DIR` works.

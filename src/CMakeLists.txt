@@ -26,7 +26,7 @@ target_include_directories(vde
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Private: none of them appears in a public header (a static libvde still carries them as link
 # dependencies, which the installed package finds again; cmake/VDEConfig.cmake.in).
-target_link_libraries(vde PRIVATE PkgConfig::ODE PkgConfig::STB tomlplusplus::tomlplusplus)
+target_link_libraries(vde PRIVATE PkgConfig::ODE PkgConfig::STB PkgConfig::ASSIMP tomlplusplus::tomlplusplus)
 # ODE's headers pick double precision from ode/precision.h; say it too so a mismatch fails loudly.
 target_compile_definitions(vde PRIVATE dDOUBLE)
 vde_warnings(vde)

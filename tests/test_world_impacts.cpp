@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "support/fixtures.hpp"
+#include "support/temp_dir.hpp"
 #include "vde/simulation.hpp"
 
 namespace vde {
@@ -95,6 +96,39 @@ TEST(WorldImpacts, NoTunnellingAt150Kmh) {
     // never through the wall's 0.5 m.
     EXPECT_LT(r.deepest_nose_x_m, 20.0 + 0.1);
     EXPECT_NEAR(-r.event_impulse_x_n_s, r.momentum_lost_n_s, 0.05 * r.momentum_lost_n_s);
+}
+
+// An OBJ wall (4 m thick, z up) is as solid as a box: the mesh goes through assimp into a trimesh.
+TEST(WorldImpacts, AMeshObjectStopsACarLikeABox) {
+    test::TempDir dir;
+    const std::string obj = dir.write("wall.obj", "v 0 -10 0\nv 4 -10 0\nv 4 10 0\nv 0 10 0\n"
+                                                  "v 0 -10 2\nv 4 -10 2\nv 4 10 2\nv 0 10 2\n"
+                                                  "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n");
+    WorldSettings w = test::plane_world();
+    w.materials.push_back({"concrete", 0.8, 0.0});
+    WorldObject wall;
+    wall.shape = ObjectShape::mesh;
+    wall.mesh = obj;
+    wall.x_m = 20.0; // the mesh's x = 0 face
+    wall.material = 0;
+    w.objects.push_back(wall);
+    Simulation sim(w);
+    const VehicleSettings v = test::shipped_vehicle("corvette_c5");
+    const VehicleId car = sim.add_vehicle(v, {{0, 0, 0}, 0.0});
+    test::run_until(sim, 0.5);
+    sim.set_velocity(car, 50.0 / 3.6);
+    sim.set_inputs(car, {.gear = 0});
+    bool hit = false;
+    double nose = -1e9;
+    const double front = v.front_axle().position_x_m + v.body.front_overhang_m - v.body.cg_position_m.x;
+    for (int i = 0; i < 2000; ++i) {
+        sim.step();
+        for (const CollisionEvent& e : sim.collision_events()) hit = hit || (e.other == ContactOther::object && e.other_id == 0);
+        nose = std::max(nose, sim.state(car).position.x + front);
+    }
+    EXPECT_TRUE(hit);
+    EXPECT_LT(nose, 20.1);
+    EXPECT_LT(sim.state(car).position.x, 20.0);
 }
 
 } // namespace

@@ -17,12 +17,45 @@ struct Case {
     SolverKind solver;
     int cars;
     double goal_realtime; // the speed goal: simulated seconds per wall second
+    bool wood = false;    // 5,000 trees and 200 sleeping props, none within 100 m of the car
 };
+
+// Issue 11's broadphase case: a wood and a field of cones far from the car. Laid out on grids
+// rather than scattered so the bench needs no world file of its own.
+void add_far_objects(WorldSettings& w) {
+    w.materials.push_back({"wood", 0.6, 0.0});
+    w.materials.push_back({"pvc", 0.6, 0.2});
+    for (int i = 0; i < 5000; ++i) {
+        WorldObject t;
+        t.shape = ObjectShape::tree;
+        // The car circles some 90 m about (-100, 88): the nearest tree is 110 m from its path.
+        t.x_m = 100.0 + 4.0 * (i % 75);  // 100 .. 396 m east
+        t.y_m = -268.0 + 8.0 * (i / 75); // 67 rows to 260 m north
+        t.radius_m = 0.25;
+        t.height_m = 5.0;
+        t.crown_radius_m = 2.0;
+        t.material = 0;
+        w.objects.push_back(t);
+    }
+    for (int i = 0; i < 200; ++i) {
+        WorldObject c;
+        c.shape = ObjectShape::cone;
+        c.x_m = -300.0 + 3.0 * (i % 20);
+        c.y_m = 200.0 + 3.0 * (i / 20);
+        c.radius_m = 0.18;
+        c.height_m = 0.7;
+        c.mass_kg = 4.0;
+        c.material = 1;
+        w.objects.push_back(c);
+    }
+}
 
 double measure(const BenchArgs& args, const Case& c) {
     SimulationConfig config;
     config.solver = c.solver;
-    Simulation sim(load_world(args.root + "/" + c.world), config);
+    WorldSettings world = load_world(args.root + "/" + c.world);
+    if (c.wood) add_far_objects(world);
+    Simulation sim(world, config);
     const VehicleSettings car = load_vehicle(args.root + "/vehicles/corvette_c5.toml");
     for (int i = 0; i < c.cars; ++i) {
         const VehicleId id = sim.add_vehicle(car, {{-100.0, 8.0 * i, 0.0}, 0.0});
@@ -47,16 +80,25 @@ int bench_command(const BenchArgs& args) {
         {"1 car, hills (131k triangles), dantzig", "worlds/hills.toml", SolverKind::dantzig, 1, 20.0},
         {"1 car, hills, quickstep", "worlds/hills.toml", SolverKind::quickstep, 1, 10.0},
         {"4 cars, hills, dantzig", "worlds/hills.toml", SolverKind::dantzig, 4, 5.0},
+        {"1 car, hills + 5000 trees, 200 props", "worlds/hills.toml", SolverKind::dantzig, 1, 20.0, true},
     };
     std::printf("%-40s %12s %12s %10s\n", "case (2 ms step)", "us/step", "x realtime", "goal");
     bool all = true;
+    double hills_dantzig = 0.0, with_wood = 0.0;
     for (const Case& c : cases) {
         const double per_step = measure(args, c);
+        if (c.cars == 1 && c.solver == SolverKind::dantzig && std::string(c.world) == "worlds/hills.toml")
+            (c.wood ? with_wood : hills_dantzig) = per_step;
         const double realtime = 0.002 / per_step;
         const bool ok = realtime >= c.goal_realtime;
         all = all && ok;
         std::printf("%-40s %12.1f %12.1f %7.0fx %s\n", c.name, per_step * 1e6, realtime, c.goal_realtime, ok ? "ok" : "MISSED");
     }
+    // The objects' goal is relative: a wood far away adds at most 10 % to the car's step.
+    const double extra = with_wood / hills_dantzig - 1.0;
+    const bool wood_ok = extra <= 0.10;
+    all = all && wood_ok;
+    std::printf("%-40s %11.1f%% %12s %9s %s\n", "  extra cost of the far objects", 100.0 * extra, "", "<= 10%", wood_ok ? "ok" : "MISSED");
     return all ? exit_ok : exit_failure;
 }
 

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "core/collision_mesh.hpp"
 #include "core/object_scatter.hpp"
 #include "io/world_ranges.hpp"
 
@@ -84,6 +86,13 @@ WorldObject read_shape(TableReader& t, const std::string& world_path, const Worl
                 t.fail("mesh", "cannot find the mesh file '" + o.mesh + "': expected an OBJ, glTF or FBX file, path relative to the world file");
         } else if (key == "mesh_scale") {
             o.mesh_scale = t.optional_number("mesh_scale", wr::mesh_scale.lo, wr::mesh_scale.hi, wr::mesh_scale.what).value_or(1.0);
+            // Read it now, so a broken file points at this line rather than failing when the world is built.
+            try {
+                (void)core::load_collision_mesh(o.mesh, o.mesh_scale);
+            } catch (const std::runtime_error& e) {
+                t.fail("mesh", "cannot read the mesh '" + o.mesh + "': " + e.what() +
+                                   "; expected an OBJ, glTF or FBX file with triangles (z up, model units times mesh_scale in m)");
+            }
         } else if (key == "radius_m" || key == "crown_radius_m") {
             (key == "radius_m" ? o.radius_m : o.crown_radius_m) = number(t, key, wr::object_radius);
         } else {

@@ -51,6 +51,9 @@ Terrain::Terrain(const WorldSettings& world, dSpaceID space) : impl_(std::make_u
         dGeomTriMeshDataBuildDouble(m.data, m.vertices.data(), 3 * sizeof(double),
                                     static_cast<int>(m.vertices.size() / 3), m.indices.data(),
                                     static_cast<int>(m.indices.size()), 3 * sizeof(dTriIndex));
+        // Convex props (cones) against the terrain need the angles between neighbouring faces;
+        // nothing else reads them, so the wheels' contacts do not change.
+        dGeomTriMeshDataPreprocess2(m.data, 1U << dTRIDATAPREPROCESS_BUILD_FACE_ANGLES, nullptr);
         m.geom = dCreateTriMesh(space, m.data, nullptr, nullptr, nullptr);
     } catch (...) { // an ODE error handler that throws: the destructor will not run
         dGeomTriMeshDataDestroy(m.data);

@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
+#include "core/collision_mesh.hpp"
 #include "core/object_shapes.hpp"
+#include "vde/errors.hpp"
 #include "ode/vec_math.hpp"
 
 namespace vde::ode {
@@ -74,6 +78,17 @@ WorldObjects::WorldObjects(const WorldSettings& world, dWorldID ode_world, const
     prop_space_ = dSimpleSpaceCreate(nullptr);
     dSpaceSetCleanup(prop_space_, 0);
 
+    try {
+        build(world, terrain);
+    } catch (...) { // the destructor will not run: free what exists
+        built_.clear();
+        dSpaceDestroy(prop_space_);
+        dSpaceDestroy(static_space_);
+        throw;
+    }
+}
+
+void WorldObjects::build(const WorldSettings& world, const Terrain& terrain) {
     for (std::size_t id = 0; id < objects_.size(); ++id) {
         const WorldObject& o = objects_[id];
         auto b = std::make_unique<Built>();
@@ -144,7 +159,25 @@ WorldObjects::WorldObjects(const WorldSettings& world, dWorldID ode_world, const
             drivable_.push_back({g, o.surface});
             break;
         }
-        case ObjectShape::mesh: break; // built by the mesh loader (not in this build)
+        case ObjectShape::mesh: {
+            // Checked when the world was loaded; a world built in code with a bad mesh throws here.
+            core::TriangleMesh m;
+            try {
+                m = core::load_collision_mesh(o.mesh, o.mesh_scale);
+            } catch (const std::runtime_error& e) {
+                throw FileError(world.source_path.empty() ? "<code>" : world.source_path, 0,
+                                "objects[" + std::to_string(id + 1) + "].mesh",
+                                "cannot read the mesh '" + o.mesh + "': " + e.what());
+            }
+            b->vertices = std::move(m.vertices);
+            b->indices.assign(m.indices.begin(), m.indices.end());
+            b->mesh = dGeomTriMeshDataCreate();
+            dGeomTriMeshDataBuildDouble(b->mesh, b->vertices.data(), 3 * sizeof(double),
+                                        static_cast<int>(b->vertices.size() / 3), b->indices.data(),
+                                        static_cast<int>(b->indices.size()), 3 * sizeof(dTriIndex));
+            at(dCreateTriMesh(space, b->mesh, nullptr, nullptr, nullptr), {});
+            break;
+        }
         }
         if (prop) {
             b->body = dBodyCreate(world_);

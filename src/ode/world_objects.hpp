@@ -42,6 +42,7 @@ public:
 
 private:
     struct Built;
+    void build(const WorldSettings& world, const Terrain& terrain);
     void collide_pair(dGeomID a, dGeomID b, ContactLog& log, dJointGroupID contacts) const;
     ContactMaterial material_of(const PartyTag* tag) const;
 
