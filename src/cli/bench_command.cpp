@@ -1,5 +1,6 @@
 // `vde bench`: wall-clock cost of a physics step on the shipped data, against the speed goal.
 // Timing belongs here and in tests/benchmarks (Google Benchmark), never in ctest.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -28,9 +29,10 @@ void add_far_objects(WorldSettings& w) {
     for (int i = 0; i < 5000; ++i) {
         WorldObject t;
         t.shape = ObjectShape::tree;
-        // The car circles some 90 m about (-100, 88): the nearest tree is 110 m from its path.
-        t.x_m = 100.0 + 4.0 * (i % 75);  // 100 .. 396 m east
-        t.y_m = -268.0 + 8.0 * (i / 75); // 67 rows to 260 m north
+        // The car wanders over x in [-211, 131] m and y in [-4, 262] m in 200 s of this bench
+        // (it drives the hills), so the wood fills the south: 100 m from anywhere it goes.
+        t.x_m = -396.0 + 8.0 * (i % 100); // 100 columns to 396 m east
+        t.y_m = -398.0 + 6.0 * (i / 100); // 50 rows to 104 m south
         t.radius_m = 0.25;
         t.height_m = 5.0;
         t.crown_radius_m = 2.0;
@@ -40,8 +42,8 @@ void add_far_objects(WorldSettings& w) {
     for (int i = 0; i < 200; ++i) {
         WorldObject c;
         c.shape = ObjectShape::cone;
-        c.x_m = -300.0 + 3.0 * (i % 20);
-        c.y_m = 200.0 + 3.0 * (i / 20);
+        c.x_m = 200.0 + 3.0 * (i % 20);
+        c.y_m = -95.0 + 3.0 * (i / 20); // 64 m and more south of the car's path
         c.radius_m = 0.18;
         c.height_m = 0.7;
         c.mass_kg = 4.0;
@@ -94,7 +96,13 @@ int bench_command(const BenchArgs& args) {
         all = all && ok;
         std::printf("%-40s %12.1f %12.1f %7.0fx %s\n", c.name, per_step * 1e6, realtime, c.goal_realtime, ok ? "ok" : "MISSED");
     }
-    // The objects' goal is relative: a wood far away adds at most 10 % to the car's step.
+    // The objects' goal is relative: a wood far away adds at most 10 % to the car's step. A
+    // difference of a few per cent drowns in the machine's other load, so the two cases are
+    // timed in turn three more times and the fastest of each kept.
+    for (int k = 0; k < 3; ++k) {
+        hills_dantzig = std::min(hills_dantzig, measure(args, cases[1]));
+        with_wood = std::min(with_wood, measure(args, cases[4]));
+    }
     const double extra = with_wood / hills_dantzig - 1.0;
     const bool wood_ok = extra <= 0.10;
     all = all && wood_ok;

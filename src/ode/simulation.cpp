@@ -174,6 +174,7 @@ void OdeBackend::step() {
     ode::ensure_ode_initialised(); // a simulation may move to another thread between steps
     std::unique_lock shared(ode::shared_state_mutex()); // the collision phase: see ode_context.hpp
     log_.begin_step();
+    objects_->refresh();
     const ode::StepEnvironment e = env();
     for (auto& v : vehicles_)
         if (v) {

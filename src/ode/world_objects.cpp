@@ -26,7 +26,9 @@ void yaw_rotation(double yaw, dMatrix3 R) { dRFromAxisAndAngle(R, 0, 0, 1, yaw);
 struct WorldObjects::Built {
     PartyTag tag;
     std::vector<dGeomID> geoms;
-    dBodyID body = nullptr;
+    dBodyID body = nullptr;         // a prop's while it is awake; asleep it has none
+    bool prop = false;
+    dMass mass{};                   // a prop's, to make its body again when it wakes
     Vec3 com_m;                     // centre of mass in the object frame (props), m
     Vec3 origin_m;                  // object-frame origin, world (static), m
     std::vector<dReal> planes, points;
@@ -62,19 +64,6 @@ std::vector<std::vector<int>> outward_faces(const core::ConvexHull& h, Vec3* cen
 
 WorldObjects::WorldObjects(const WorldSettings& world, dWorldID ode_world, const Terrain& terrain)
     : world_(ode_world), objects_(world.objects), materials_(world.materials), bodywork_{world.body_friction, 0.0} {
-    // The quadtree covers the static objects' footprint; its leaves are some 16 m across.
-    double x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0;
-    for (const WorldObject& o : objects_) {
-        const double r = std::max(core::footprint_radius(o), 1.0);
-        x_lo = std::min(x_lo, o.x_m - r), x_hi = std::max(x_hi, o.x_m + r);
-        y_lo = std::min(y_lo, o.y_m - r), y_hi = std::max(y_hi, o.y_m + r);
-    }
-    const double span = std::max({x_hi - x_lo, y_hi - y_lo, 16.0});
-    const int depth = std::clamp(static_cast<int>(std::ceil(std::log2(span / 16.0))), 1, 7);
-    const dVector3 centre{0.5 * (x_lo + x_hi), 0.5 * (y_lo + y_hi), 0.0, 0.0};
-    const dVector3 extents{x_hi - x_lo + 2.0, y_hi - y_lo + 2.0, 2.0e4, 0.0};
-    static_space_ = dQuadTreeSpaceCreate(nullptr, centre, extents, depth);
-    dSpaceSetCleanup(static_space_, 0);
     prop_space_ = dSimpleSpaceCreate(nullptr);
     dSpaceSetCleanup(prop_space_, 0);
 
@@ -83,7 +72,6 @@ WorldObjects::WorldObjects(const WorldSettings& world, dWorldID ode_world, const
     } catch (...) { // the destructor will not run: free what exists
         built_.clear();
         dSpaceDestroy(prop_space_);
-        dSpaceDestroy(static_space_);
         throw;
     }
 }
@@ -94,7 +82,7 @@ void WorldObjects::build(const WorldSettings& world, const Terrain& terrain) {
         auto b = std::make_unique<Built>();
         b->tag = {ContactOther::object, static_cast<int>(id), -1};
         const bool prop = o.mass_kg > 0.0;
-        dSpaceID space = prop ? prop_space_ : static_space_;
+        dSpaceID space = prop ? prop_space_ : nullptr; // statics go in the grid instead
         const Vec3 base{o.x_m, o.y_m, terrain.height(o.x_m, o.y_m) + o.z_m};
         b->origin_m = base;
         const core::MassProperties mp = core::solid_mass_properties(o, o.mass_kg);
@@ -180,26 +168,29 @@ void WorldObjects::build(const WorldSettings& world, const Terrain& terrain) {
         }
         }
         if (prop) {
-            b->body = dBodyCreate(world_);
-            dMass m;
-            dMassSetParameters(&m, o.mass_kg, 0, 0, 0, mp.inertia_kgm2.x, mp.inertia_kgm2.y, mp.inertia_kgm2.z, 0, 0, 0);
-            dBodySetMass(b->body, &m);
-            dMatrix3 R;
-            yaw_rotation(o.yaw_rad, R);
+            b->prop = true;
+            dMassSetParameters(&b->mass, o.mass_kg, 0, 0, 0, mp.inertia_kgm2.x, mp.inertia_kgm2.y, mp.inertia_kgm2.z, 0, 0, 0);
+            // A prop stands square on the ground under it, so it does not rock into place on a slope.
+            dMatrix3 yaw, tilt, R;
+            yaw_rotation(o.yaw_rad, yaw);
+            const Vec3 n = terrain.normal(o.x_m, o.y_m);
+            const Vec3 axis = cross(Vec3{0, 0, 1}, n);
+            if (length(axis) > 1e-9) dRFromAxisAndAngle(tilt, axis.x, axis.y, axis.z, std::acos(std::clamp(n.z, -1.0, 1.0)));
+            else dRSetIdentity(tilt);
+            dMultiply0_333(R, tilt, yaw);
             const Vec3 c = base + rotate(R, mp.centre_m);
-            dBodySetPosition(b->body, c.x, c.y, c.z);
-            dBodySetRotation(b->body, R);
-            for (dGeomID g : b->geoms) dGeomSetBody(g, b->body);
-            // Sleep after half a second nearly still; a car's contact wakes it (ODE enables a
-            // disabled body joined to an enabled one).
-            dBodySetAutoDisableFlag(b->body, 1);
-            dBodySetAutoDisableLinearThreshold(b->body, 0.05);  // m/s
-            dBodySetAutoDisableAngularThreshold(b->body, 0.1);  // rad/s
-            dBodySetAutoDisableSteps(b->body, 0);
-            dBodySetAutoDisableTime(b->body, 0.5);               // s
+            for (dGeomID g : b->geoms) {
+                dGeomSetPosition(g, c.x, c.y, c.z);
+                dGeomSetRotation(g, R);
+            }
+            wake(*b);
             props_.push_back(static_cast<int>(id));
         }
-        for (dGeomID g : b->geoms) dGeomSetData(g, &b->tag);
+        for (dGeomID g : b->geoms) {
+            dGeomSetData(g, &b->tag);
+            if (!prop) statics_.insert(g);
+        }
+        if (prop) prop_cells_.push_back(props_grid_.insert(b->geoms.front()));
         built_.push_back(std::move(b));
     }
 }
@@ -207,7 +198,33 @@ void WorldObjects::build(const WorldSettings& world, const Terrain& terrain) {
 WorldObjects::~WorldObjects() {
     built_.clear();
     dSpaceDestroy(prop_space_);
-    dSpaceDestroy(static_space_);
+}
+
+// A prop wakes as a fresh body where its geom rests, at rest: sleeping, it had none.
+void WorldObjects::wake(Built& b) const {
+    b.body = dBodyCreate(world_);
+    dBodySetMass(b.body, &b.mass);
+    dGeomID g = b.geoms.front();
+    const dReal* p = dGeomGetPosition(g);
+    dBodySetPosition(b.body, p[0], p[1], p[2]);
+    dBodySetRotation(b.body, dGeomGetRotation(g));
+    dGeomSetBody(g, b.body);
+    // ODE's auto-disable only tells when it has settled (half a second nearly still); refresh()
+    // then takes the body away, so a sleeping prop costs the world step nothing at all.
+    dBodySetAutoDisableFlag(b.body, 1);
+    dBodySetAutoDisableLinearThreshold(b.body, 0.05); // m/s
+    dBodySetAutoDisableAngularThreshold(b.body, 0.1); // rad/s
+    dBodySetAutoDisableSteps(b.body, 0);
+    dBodySetAutoDisableTime(b.body, 0.5); // s
+    // Judged on the mean of the last 20 steps' speeds: a cone resting on two triangles of a slope
+    // jitters above the thresholds from one step to the next while going nowhere.
+    dBodySetAutoDisableAverageSamplesCount(b.body, 20);
+}
+
+void WorldObjects::sleep(Built& b) const {
+    dGeomSetBody(b.geoms.front(), nullptr); // the geom keeps the body's last pose
+    dBodyDestroy(b.body);
+    b.body = nullptr;
 }
 
 ContactMaterial WorldObjects::material_of(const PartyTag* tag) const {
@@ -230,6 +247,12 @@ void WorldObjects::collide_pair(dGeomID a, dGeomID b, ContactLog& log, dJointGro
     if ((is_wheel(ta) && is_ramp(tb)) || (is_wheel(tb) && is_ramp(ta))) return; // the tyre's own contact
     std::array<dContactGeom, max_contacts_per_pair> raw{};
     const int n = dCollide(a, b, max_contacts_per_pair, raw.data(), sizeof(dContactGeom));
+    if (n == 0) return;
+    for (const PartyTag* t : {ta, tb}) // a sleeping prop that is touched wakes
+        if (t && t->kind == ContactOther::object) {
+            Built& o = *built_[static_cast<std::size_t>(t->id)];
+            if (o.prop && !o.body) wake(o);
+        }
     const ContactMaterial ma = material_of(ta), mb = material_of(tb);
     for (int i = 0; i < n; ++i) log.add(world_, contacts, raw[i], ta, tb, ma, mb);
 }
@@ -251,51 +274,50 @@ void near_callback(void* data, dGeomID a, dGeomID b) {
     c->pair(*c, a, b);
 }
 
-bool aabbs_overlap(const dReal* p, const dReal* q) {
-    return p[0] <= q[1] && q[0] <= p[1] && p[2] <= q[3] && q[2] <= p[3] && p[4] <= q[5] && q[4] <= p[5];
-}
 } // namespace
 
 void WorldObjects::collide_car(dSpaceID car, ContactLog& log, dJointGroupID contacts) const {
     PairContext ctx{this, &log, contacts, [](const PairContext& c, dGeomID a, dGeomID b) {
                         c.self->collide_pair(a, b, *c.log, c.contacts);
                     }};
-    if (dSpaceGetNumGeoms(static_space_) > 0)
-        dSpaceCollide2(reinterpret_cast<dGeomID>(car), reinterpret_cast<dGeomID>(static_space_), &ctx, &near_callback);
-    if (props_.empty()) return;
     dReal box[6];
     dGeomGetAABB(reinterpret_cast<dGeomID>(car), box);
-    for (int id : props_) {
-        const Built& p = *built_[static_cast<std::size_t>(id)];
-        dReal q[6];
-        dGeomGetAABB(p.geoms.front(), q);
-        if (!aabbs_overlap(box, q)) continue;
-        dSpaceCollide2(reinterpret_cast<dGeomID>(car), p.geoms.front(), &ctx, &near_callback);
+    statics_.query(box, [&](dGeomID g) {
+        dSpaceCollide2(reinterpret_cast<dGeomID>(car), g, &ctx, &near_callback);
+    });
+    props_grid_.query(box, [&](dGeomID g) {
+        dSpaceCollide2(reinterpret_cast<dGeomID>(car), g, &ctx, &near_callback);
+    });
+}
+
+void WorldObjects::refresh() const {
+    for (std::size_t i = 0; i < props_.size(); ++i)
+    {
+        Built& b = *built_[static_cast<std::size_t>(props_[i])];
+        if (!b.body) continue;
+        if (!dBodyIsEnabled(b.body)) sleep(b);
+        else props_grid_.update(prop_cells_[i]);
     }
 }
 
 void WorldObjects::collide_props(const Terrain& terrain, ContactLog& log, dJointGroupID contacts) const {
     if (props_.empty()) return;
-    PairContext ctx{this, &log, contacts, [](const PairContext& c, dGeomID a, dGeomID b) {
-                        c.self->collide_pair(a, b, *c.log, c.contacts);
-                    }};
     for (std::size_t i = 0; i < props_.size(); ++i) {
         const Built& p = *built_[static_cast<std::size_t>(props_[i])];
-        if (!dBodyIsEnabled(p.body)) continue; // asleep: it rests on what it rested on
+        if (!p.body) continue; // asleep: it rests on what it rested on
         dGeomID g = p.geoms.front();
         collide_pair(g, terrain.geom(), log, contacts);
-        if (dSpaceGetNumGeoms(static_space_) > 0)
-            dSpaceCollide2(g, reinterpret_cast<dGeomID>(static_space_), &ctx, &near_callback);
         dReal box[6];
         dGeomGetAABB(g, box);
-        for (std::size_t j = 0; j < props_.size(); ++j) {
-            if (j == i) continue;
-            const Built& q = *built_[static_cast<std::size_t>(props_[j])];
-            if (j < i && dBodyIsEnabled(q.body)) continue; // that pair was made when q went first
-            dReal qb[6];
-            dGeomGetAABB(q.geoms.front(), qb);
-            if (aabbs_overlap(box, qb)) collide_pair(g, q.geoms.front(), log, contacts);
-        }
+        statics_.query(box, [&](dGeomID s) { collide_pair(g, s, log, contacts); });
+        const int me = props_[i];
+        props_grid_.query(box, [&](dGeomID q) {
+            const auto* t = static_cast<const PartyTag*>(dGeomGetData(q));
+            if (t->id == me) return;
+            // A pair of awake props is made once, when the one with the lower id goes first.
+            if (t->id < me && dGeomGetBody(q)) return;
+            collide_pair(g, q, log, contacts);
+        });
     }
 }
 
@@ -303,18 +325,19 @@ ObjectState WorldObjects::state(int id) const {
     const Built& b = *built_.at(static_cast<std::size_t>(id));
     const WorldObject& o = objects_[static_cast<std::size_t>(id)];
     ObjectState s;
-    if (!b.body) {
+    if (!b.prop) {
         s.position_m = b.origin_m;
         s.orientation = {std::cos(0.5 * o.yaw_rad), 0.0, 0.0, std::sin(0.5 * o.yaw_rad)};
         return s;
     }
-    const dReal* R = dBodyGetRotation(b.body);
-    s.position_m = to_vec(dBodyGetPosition(b.body)) - rotate(R, b.com_m);
-    const dReal* q = dBodyGetQuaternion(b.body);
+    dGeomID g = b.geoms.front(); // a prop's geom is where its body is, awake or asleep
+    s.position_m = to_vec(dGeomGetPosition(g)) - rotate(dGeomGetRotation(g), b.com_m);
+    dQuaternion q;
+    dGeomGetQuaternion(g, q);
     s.orientation = {q[0], q[1], q[2], q[3]};
-    s.velocity_m_s = to_vec(dBodyGetLinearVel(b.body));
+    if (b.body) s.velocity_m_s = to_vec(dBodyGetLinearVel(b.body));
     s.dynamic = true;
-    s.asleep = !dBodyIsEnabled(b.body);
+    s.asleep = !b.body;
     return s;
 }
 
