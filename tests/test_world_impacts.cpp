@@ -40,7 +40,10 @@ Impact drive_into_wall(double speed_kmh) {
     SimulationConfig cfg;
     cfg.collision_event_impulse_n_s = 0.0; // every contact, so the sum is the whole impulse
     Simulation sim(wall_world(x_face), cfg);
-    const VehicleSettings v = test::shipped_vehicle("corvette_c5");
+    // The rigid body: these tests are about the rigid contact (tests/test_crush_zones.cpp has the
+    // crushing one).
+    VehicleSettings v = test::shipped_vehicle("corvette_c5");
+    v.crush_zones.clear();
     const VehicleId car = sim.add_vehicle(v, {{0, 0, 0}, 0.0});
     test::run_until(sim, 0.5); // settle on the springs
     sim.set_velocity(car, speed_kmh / 3.6);
@@ -113,7 +116,8 @@ TEST(WorldImpacts, AMeshObjectStopsACarLikeABox) {
     wall.material = 0;
     w.objects.push_back(wall);
     Simulation sim(w);
-    const VehicleSettings v = test::shipped_vehicle("corvette_c5");
+    VehicleSettings v = test::shipped_vehicle("corvette_c5");
+    v.crush_zones.clear(); // rigid, like the box case
     const VehicleId car = sim.add_vehicle(v, {{0, 0, 0}, 0.0});
     test::run_until(sim, 0.5);
     sim.set_velocity(car, 50.0 / 3.6);

@@ -27,6 +27,7 @@ public:
     }
     const std::vector<CollisionEvent>& collision_events() const override { return no_events_; }
     int object_count() const override { return 0; }
+    void repair(int index) override { vehicle(index); } // nothing to repair: no bodywork
     ObjectState object_state(int) const override { return {}; }
 
     int add_vehicle(const VehicleSettings& settings, const Pose& pose) override {

@@ -46,7 +46,7 @@ int run_tool(int argc, char** argv) {
 
     ManeuverArgs maneuver;
     CLI::App* maneuver_cmd = app.add_subcommand("maneuver", "Run a standard maneuver (docs/maneuvers.md) and print its metrics");
-    maneuver_cmd->add_option("name", maneuver.name, "accel, topspeed, brake, skidpad, coastdown, stepsteer, lanechange, tilttable or jturn")
+    maneuver_cmd->add_option("name", maneuver.name, "accel, topspeed, brake, skidpad, coastdown, stepsteer, lanechange, tilttable, jturn or barrier")
         ->required();
     maneuver_cmd->add_option("--vehicle", maneuver.vehicle, "Vehicle file (vehicles/*.toml)")->required();
     maneuver_cmd->add_option("--world", maneuver.world, "World file (default: a flat, dry test track in ISA air)");
@@ -56,6 +56,9 @@ int run_tool(int argc, char** argv) {
         ->capture_default_str();
     maneuver_cmd->add_option("--skidpad-max-g", maneuver.skidpad_max_g, "Skidpad ramp ends at this lateral acceleration, g")
         ->check(CLI::Range(0.5, 6.0))
+        ->capture_default_str();
+    maneuver_cmd->add_option("--speed-kmh", maneuver.barrier_speed_kmh, "barrier: impact speed, km/h")
+        ->check(CLI::Range(1.0, 300.0))
         ->capture_default_str();
     maneuver_cmd->add_flag("--json", maneuver.json, "Print the result as one JSON object");
     maneuver_cmd->add_flag("--quiet,-q", maneuver.quiet, "No progress on stderr");

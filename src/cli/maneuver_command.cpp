@@ -89,6 +89,7 @@ int maneuver_command(const ManeuverArgs& args) {
     if (!args.world.empty()) options.world = load_world(args.world);
     options.skidpad_diameter_m = args.skidpad_diameter_m;
     options.skidpad_max_g = args.skidpad_max_g;
+    options.barrier_speed_kmh = args.barrier_speed_kmh;
     // Short maneuvers finish before a report would help; long ones report every 5 simulated s.
     options.progress_interval_s = 5.0;
     options.progress = progress_printer(args.quiet);

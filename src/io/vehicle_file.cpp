@@ -20,6 +20,7 @@
 #include "core/static_loads.hpp"
 #include "core/steering.hpp"
 #include "core/tyre_model.hpp"
+#include "io/crush_zones_file.hpp"
 #include "io/gameplay_file.hpp"
 #include "io/magic_formula_file.hpp"
 #include "io/toml_overrides.hpp"
@@ -954,15 +955,18 @@ VehicleSettings load_vehicle(const std::string& path, const FileOverrides& overr
         r.finish();
     }
     s.gameplay = io::read_gameplay(top, s.axles.size());
+    s.crush_zones = io::read_crush_zones(top);
     top.finish();
 
     check_rules(s, at, SimulationConfig{}.step_s);
+    io::check_crush_zones(s, path, SimulationConfig{}.step_s);
     core::check_gameplay(s, path); // the ranges were checked as read; this adds the clutch rule
     return s;
 }
 
 void validate_vehicle(const VehicleSettings& settings, double step_s) {
     check_rules(settings, Locator(settings.source_path.empty() ? "<code>" : settings.source_path), step_s);
+    io::check_crush_zones(settings, settings.source_path.empty() ? "<code>" : settings.source_path, step_s);
     core::check_gameplay(settings, settings.source_path.empty() ? "<code>" : settings.source_path);
 }
 

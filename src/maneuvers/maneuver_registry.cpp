@@ -19,6 +19,11 @@ const std::vector<ManeuverKind>& rollover_maneuvers() {
     return kinds;
 }
 
+const std::vector<ManeuverKind>& crash_maneuvers() {
+    static const std::vector<ManeuverKind> kinds = {ManeuverKind::barrier};
+    return kinds;
+}
+
 const char* maneuver_name(ManeuverKind kind) {
     switch (kind) {
     case ManeuverKind::accel: return "accel";
@@ -30,13 +35,14 @@ const char* maneuver_name(ManeuverKind kind) {
     case ManeuverKind::lanechange: return "lanechange";
     case ManeuverKind::tilttable: return "tilttable";
     case ManeuverKind::jturn: return "jturn";
+    case ManeuverKind::barrier: return "barrier";
     }
     return "?";
 }
 
 ManeuverKind parse_maneuver(const std::string& name) {
     std::string names;
-    for (const auto* list : {&all_maneuvers(), &rollover_maneuvers()})
+    for (const auto* list : {&all_maneuvers(), &rollover_maneuvers(), &crash_maneuvers()})
         for (ManeuverKind k : *list) {
             if (name == maneuver_name(k)) return k;
             names += std::string(names.empty() ? "" : ", ") + maneuver_name(k);
@@ -74,6 +80,7 @@ ManeuverResult run_maneuver(ManeuverKind kind, const VehicleSettings& vehicle, c
     case ManeuverKind::lanechange: r = run_lanechange(vehicle, options); break;
     case ManeuverKind::tilttable: r = run_tilttable(vehicle, options); break;
     case ManeuverKind::jturn: r = run_jturn(vehicle, options); break;
+    case ManeuverKind::barrier: r = run_barrier(vehicle, options); break;
     }
     r.kind = kind;
     r.vehicle = vehicle.name;

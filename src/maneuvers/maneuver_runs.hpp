@@ -17,6 +17,7 @@ ManeuverResult run_stepsteer(const VehicleSettings& vehicle, const ManeuverOptio
 ManeuverResult run_lanechange(const VehicleSettings& vehicle, const ManeuverOptions& options);
 ManeuverResult run_tilttable(const VehicleSettings& vehicle, const ManeuverOptions& options);
 ManeuverResult run_jturn(const VehicleSettings& vehicle, const ManeuverOptions& options);
+ManeuverResult run_barrier(const VehicleSettings& vehicle, const ManeuverOptions& options);
 
 // A metric the run did not reach (a speed the car never got to) is NaN; JSON prints it as null.
 inline constexpr double not_reached = std::numeric_limits<double>::quiet_NaN();

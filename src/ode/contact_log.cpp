@@ -65,12 +65,31 @@ void ContactLog::record(dJointID j, const dContactGeom& geom, const PartyTag* t1
     records_.push_back(r);
 }
 
+void ContactLog::record_impulse(const PartyTag& vehicle, const PartyTag* other, const Vec3& point,
+                                const Vec3& normal_into_car, const Vec3& impulse_n_s, double approach_m_s, int zone,
+                                double crush_m) {
+    Record r;
+    r.key = {vehicle.id, vehicle.part, other ? other->kind : ContactOther::terrain, other ? other->id : -1,
+             other && other->kind == ContactOther::vehicle ? other->part : -1};
+    r.feedback = nullptr;
+    r.vehicle_is_body1 = true;
+    r.point = point;
+    r.normal = normal_into_car;
+    r.approach_m_s = approach_m_s;
+    r.fixed_impulse = impulse_n_s;
+    r.zone = zone;
+    r.crush_m = crush_m;
+    records_.push_back(r);
+}
+
 void ContactLog::collect(double step_s, double min_impulse_n_s, std::vector<CollisionEvent>& out) {
     out.clear();
     struct Sum {
         Key key;
         double impulse = 0.0, approach = -1e300;
         Vec3 first_point, weighted_point, normal, vector;
+        int zone = -1;
+        double crush = 0.0;
     };
     std::vector<Sum> sums;
     for (const Record& r : records_) {
@@ -82,8 +101,15 @@ void ContactLog::collect(double step_s, double min_impulse_n_s, std::vector<Coll
             sums.push_back(fresh);
             it = sums.end() - 1;
         }
-        const dReal* f = r.vehicle_is_body1 ? r.feedback->f1 : r.feedback->f2;
-        const Vec3 impulse = step_s * Vec3{f[0], f[1], f[2]};
+        Vec3 impulse = r.fixed_impulse;
+        if (r.feedback) {
+            const dReal* f = r.vehicle_is_body1 ? r.feedback->f1 : r.feedback->f2;
+            impulse = step_s * Vec3{f[0], f[1], f[2]};
+        }
+        if (r.zone >= 0) {
+            it->zone = r.zone;
+            it->crush = std::max(it->crush, r.crush_m);
+        }
         const double jn = std::max(0.0, dot(impulse, r.normal));
         it->impulse += jn;
         it->weighted_point = it->weighted_point + jn * r.point;
@@ -108,6 +134,8 @@ void ContactLog::collect(double step_s, double min_impulse_n_s, std::vector<Coll
         e.impulse_vector_n_s = s.vector;
         e.relative_speed_m_s = s.approach;
         e.began = began;
+        e.crush_zone = s.zone;
+        e.crush_m = s.crush;
         out.push_back(e);
     }
 }

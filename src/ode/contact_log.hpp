@@ -12,11 +12,24 @@
 
 namespace vde::ode {
 
+class CrushSink;
+
 // What a geom belongs to, kept in its dGeomSetData. A geom without one is the terrain.
 struct PartyTag {
     ContactOther kind = ContactOther::terrain;
     int id = -1;   // backend vehicle index, or object index
     int part = -1; // vehicle: -1 the body, k wheel k
+    CrushSink* crush = nullptr; // a car body with crush zones: it takes its contacts with objects
+};
+
+// A car body whose crush zones turn contacts into the crush law's force (ode/crush_body.hpp).
+class CrushSink {
+public:
+    virtual ~CrushSink() = default;
+    // Offers a contact of the body (geom.g1 is the body when body_is_g1) with `other`. True: the
+    // zone took it, make no rigid contact. False: make one, with geom.depth reduced by the crush
+    // the zone has already given way (the structure is rigid past its max crush).
+    virtual bool take(dContactGeom& geom, bool body_is_g1, const PartyTag* other) = 0;
 };
 
 // Material of one side of a contact (vde/world_objects.hpp gives the rule for two).
@@ -42,6 +55,10 @@ public:
     // Records a contact joint made elsewhere (a car's body on the terrain, with its own
     // contact softness); geom.g1 carries t1 and geom.g2 t2.
     void record(dJointID joint, const dContactGeom& geom, const PartyTag* t1, const PartyTag* t2);
+    // Records a force applied outside the solver (a crush zone's) as this step's contact between
+    // `vehicle` (a car part's tag) and `other`: impulse on the car's part, N·s, world frame.
+    void record_impulse(const PartyTag& vehicle, const PartyTag* other, const Vec3& point, const Vec3& normal_into_car,
+                        const Vec3& impulse_n_s, double approach_m_s, int zone, double crush_m);
     // After the step: one event per pair of touching parts with at least min_impulse_n_s or that
     // began this step; vehicle ids are still backend indices.
     void collect(double step_s, double min_impulse_n_s, std::vector<CollisionEvent>& out);
@@ -60,6 +77,9 @@ private:
         bool vehicle_is_body1;
         Vec3 point, normal; // normal from the other into the vehicle
         double approach_m_s;
+        Vec3 fixed_impulse;  // for a record with no feedback: the impulse itself, N·s
+        int zone = -1;
+        double crush_m = 0.0;
     };
     std::deque<dJointFeedback> feedback_; // grows only; addresses stay valid while ODE writes them
     std::size_t used_ = 0;

@@ -128,6 +128,10 @@ OdeVehicle::OdeVehicle(const VehicleSettings& settings, const StepEnvironment& e
     dGeomSetBody(chassis_geom_, chassis_);
     tags_.resize(1 + static_cast<std::size_t>(n));
     tags_[0] = {ContactOther::vehicle, index, -1};
+    if (!settings_.crush_zones.empty()) {
+        crush_ = std::make_unique<CrushBody>(settings_.crush_zones, chassis_, &tags_[0]);
+        tags_[0].crush = crush_.get();
+    }
     dGeomSetData(chassis_geom_, &tags_[0]);
     const Vec3 box_centre{settings_.front_axle().position_x_m + body.front_overhang_m - 0.5 * body.length_m, 0.0,
                           body.ride_height_m + 0.5 * box_h};
@@ -541,6 +545,11 @@ void OdeVehicle::update_state(double h, bool moved) {
     }
     const Vec3 horizontal{s.velocity.x, s.velocity.y, 0.0};
     s.distance_m = state_.distance_m + (moved && time_s_ > 0.0 ? length(horizontal) * h : 0.0);
+    if (crush_) {
+        s.crush.resize(crush_->zones().size());
+        for (std::size_t k = 0; k < s.crush.size(); ++k)
+            s.crush[k] = {crush_->zones()[k].deepest_m(), crush_->zones()[k].residual_m()};
+    }
     state_ = std::move(s);
 }
 
@@ -568,6 +577,12 @@ void OdeVehicle::continue_from(const OdeVehicle& old) {
     inputs_ = old.inputs_;
     state_.distance_m = old.state_.distance_m;
     state_.time_s = time_s_;
+    if (crush_ && old.crush_) crush_->continue_from(*old.crush_);
+}
+
+void OdeVehicle::repair() {
+    if (crush_) crush_->repair();
+    update_state(0.0, false);
 }
 
 } // namespace vde::ode

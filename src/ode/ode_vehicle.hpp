@@ -11,6 +11,7 @@
 
 #include "core/vehicle_core.hpp"
 #include "ode/contact_log.hpp"
+#include "ode/crush_body.hpp"
 #include "ode/terrain.hpp"
 #include "ode/world_objects.hpp"
 #include "vde/driver_inputs.hpp"
@@ -49,6 +50,12 @@ public:
     // For a car rebuilt at a new place (teleport, reset): continue the old one's clock, path
     // length and inputs.
     void continue_from(const OdeVehicle& old);
+    // After the collision phase, before the step: the crush zones' forces for what they hit.
+    void apply_crush(ContactLog& log, double step_s) {
+        if (crush_) crush_->apply(log, step_s);
+    }
+    // Undoes every crush (the repair of the API).
+    void repair();
 
     VehicleState state() const { return state_; }
     const VehicleSettings& settings() const { return settings_; }
@@ -85,6 +92,7 @@ private:
     std::vector<core::WheelSample> samples_;
     VehicleState state_;
     std::vector<PartyTag> tags_; // [0] the body, [1 + k] wheel k; sized once, geoms point at them
+    std::unique_ptr<CrushBody> crush_; // none for a body without crush zones
     Vec3 last_velocity_;
     double time_s_ = 0.0;
     long long steps_ = 0;

@@ -58,6 +58,7 @@ public:
     double terrain_height(double x, double y) const override { return terrain_->height(x, y); }
     void set_gravity(const Vec3& g) override { dWorldSetGravity(world_, g.x, g.y, g.z); }
     const std::vector<CollisionEvent>& collision_events() const override { return events_; }
+    void repair(int index) override { vehicle(index).repair(); }
     int object_count() const override { return objects_->count(); }
     ObjectState object_state(int id) const override { return objects_->state(id); }
 
@@ -184,6 +185,8 @@ void OdeBackend::step() {
         }
     objects_->collide_props(*terrain_, log_, contacts_);
     collide_cars_with_each_other();
+    for (auto& v : vehicles_)
+        if (v) v->apply_crush(log_, config_.step_s);
     if (config_.solver == SolverKind::quickstep) {
         // QuickStep draws from the global generator: keep the lock, and swap this simulation's
         // own generator state in and out, so it repeats whatever else runs.

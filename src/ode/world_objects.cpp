@@ -254,7 +254,12 @@ void WorldObjects::collide_pair(dGeomID a, dGeomID b, ContactLog& log, dJointGro
             if (o.prop && !o.body) wake(o);
         }
     const ContactMaterial ma = material_of(ta), mb = material_of(tb);
-    for (int i = 0; i < n; ++i) log.add(world_, contacts, raw[i], ta, tb, ma, mb);
+    for (int i = 0; i < n; ++i) {
+        // A car body's crush zone takes what it hits softly, until it has given its full depth.
+        if (ta && ta->crush && tb && tb->kind == ContactOther::object && ta->crush->take(raw[i], true, tb)) continue;
+        if (tb && tb->crush && ta && ta->kind == ContactOther::object && tb->crush->take(raw[i], false, ta)) continue;
+        log.add(world_, contacts, raw[i], ta, tb, ma, mb);
+    }
 }
 
 namespace {

@@ -30,6 +30,7 @@ public:
     // The last step's events, with backend vehicle numbers (Simulation turns them into ids).
     virtual const std::vector<CollisionEvent>& collision_events() const = 0;
     virtual int object_count() const = 0;
+    virtual void repair(int index) = 0; // undoes the car's crush damage
     virtual ObjectState object_state(int object_id) const = 0; // id already checked
 };
 

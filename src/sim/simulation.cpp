@@ -138,6 +138,8 @@ void Simulation::step() {
     }
 }
 
+void Simulation::repair(VehicleId id) { impl_->backend->repair(impl_->index("repair", id)); }
+
 const std::vector<CollisionEvent>& Simulation::collision_events() const { return impl_->events; }
 
 int Simulation::object_count() const { return impl_->backend->object_count(); }

@@ -20,7 +20,7 @@
 
 namespace vde {
 
-enum class ManeuverKind { accel, topspeed, brake, skidpad, coastdown, stepsteer, lanechange, tilttable, jturn };
+enum class ManeuverKind { accel, topspeed, brake, skidpad, coastdown, stepsteer, lanechange, tilttable, jturn, barrier };
 
 // The performance and handling maneuvers, in the order of the issue's table: the ones `vde validate`
 // runs against published road-test figures.
@@ -28,6 +28,8 @@ const std::vector<ManeuverKind>& all_maneuvers();
 // The rollover maneuvers of the vehicle types (issue 10): tilt table and J-turn. Rigs rather than
 // road tests, so not in the validation (no published figure exists for the shipped cars); ODE only.
 const std::vector<ManeuverKind>& rollover_maneuvers();
+// The crash maneuvers (issue 13): the full-width rigid barrier. ODE only.
+const std::vector<ManeuverKind>& crash_maneuvers();
 const char* maneuver_name(ManeuverKind kind);
 // "accel" -> ManeuverKind::accel (any maneuver of either list); throws std::invalid_argument naming the valid names otherwise.
 ManeuverKind parse_maneuver(const std::string& name);
@@ -47,6 +49,7 @@ struct ManeuverOptions {
     // The skidpad's ramp ends at this lateral acceleration, g: 1.6 is past any road tyre; a car
     // with slicks and downforce needs more.
     double skidpad_max_g = 1.6;
+    double barrier_speed_kmh = 56.0;      // barrier: impact speed, km/h (NCAP's full-width frontal test)
     std::function<void(const ManeuverProgress&)> progress; // may be empty
     double progress_interval_s = 1.0;     // simulated time between progress calls, s
 };

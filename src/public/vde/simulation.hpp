@@ -88,6 +88,8 @@ struct CollisionEvent {
     Vec3 impulse_vector_n_s;         // whole contact impulse on the vehicle's part (normal and friction), N·s
     double relative_speed_m_s = 0.0; // approach speed along the normal before the step, m/s (> 0 closing)
     bool began = false;              // the two parts did not touch in the step before
+    int crush_zone = -1;             // the vehicle's crush zone that took it (VehicleSettings::crush_zones), -1: none
+    double crush_m = 0.0;            // that zone's dynamic crush this step, m
 };
 
 class Simulation {
@@ -117,6 +119,8 @@ public:
     void teleport(VehicleId id, const Pose& pose, double forward_speed_m_s = 0.0);
     // Puts a car back on its wheels where it is (same x, y and heading), at rest: after a rollover.
     void reset(VehicleId id);
+    // Undoes a car's crash damage (VehicleState::crush) where it stands.
+    void repair(VehicleId id);
     // Whether id names a car in this simulation now.
     bool contains(VehicleId id) const;
 

@@ -223,6 +223,21 @@ struct GameplaySettings {
     std::vector<double> axle_grip_scale; // tyre friction × this, one per axle, front first; empty: all 1
 };
 
+// One crush zone of the body ([[crush_zones]], issue 13): the linear crush model of accident
+// reconstruction (Campbell, SAE 740565; CRASH3, NHTSA 1981): while the zone is being crushed
+// deeper, the force per unit width of its face is A + B·C at crush C; when it is unloaded it
+// springs back elastically along a steeper line (rebound_b), so a crush leaves a residual depth
+// and the car rebounds a little, as in McHenry's and Neptune's revision of CRASH3/SMAC (SAE 980029).
+enum class CrushSide { front, rear, left, right, roof };
+struct CrushZoneSettings {
+    CrushSide side = CrushSide::front;
+    double a_n_per_m = 0.0;          // Campbell A: force per unit width as crush begins, N/m
+    double b_n_per_m2 = 0.0;         // Campbell B: its rise per metre of crush, N/m²
+    double rebound_b_n_per_m2 = 0.0; // unloading stiffness per unit width (> B), N/m²
+    double width_m = 0.0;            // width of the zone's face, m
+    double max_crush_m = 0.0;        // depth of the crushable structure; beyond it the body is rigid, m
+};
+
 struct VehicleSettings {
     std::string name;
     std::string source_path; // file the settings came from (empty if built in code)
@@ -237,6 +252,7 @@ struct VehicleSettings {
     SteeringSettings steering;
     DriverAidSettings aids;
     GameplaySettings gameplay;
+    std::vector<CrushZoneSettings> crush_zones; // none: a rigid body that never deforms
 
     // The outermost axles, which bound the wheelbase.
     const AxleSettings& front_axle() const { return axles.front(); }

@@ -36,6 +36,12 @@ struct WheelState {
     bool in_contact = false;
 };
 
+// One crush zone's damage (VehicleSettings::crush_zones, same order).
+struct CrushState {
+    double deepest_m = 0.0;  // deepest dynamic crush so far, m
+    double residual_m = 0.0; // permanent crush left once unloaded, m
+};
+
 struct VehicleState {
     double time_s = 0.0;
     Vec3 position;          // CG of the whole car, world frame, m
@@ -57,6 +63,7 @@ struct VehicleState {
     double clutch_engagement = 0.0; // 0 open .. 1 closed
     std::vector<WheelState> wheels; // one per wheel, in the order above
     double distance_m = 0.0;        // path length travelled, m
+    std::vector<CrushState> crush;  // one per crush zone; empty for a rigid body
 };
 
 } // namespace vde

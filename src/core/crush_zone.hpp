@@ -1,0 +1,35 @@
+// One crush zone's force law and its memory of the crash (CrushZoneSettings): the force on the
+// body for a given dynamic crush, loading along A + B·C and unloading along the rebound line, and
+// the deepest and residual crush so far. ODE-free: the ODE car feeds it the penetration of its
+// body box into what it hit and applies the force.
+#pragma once
+
+#include "vde/vehicle_settings.hpp"
+
+namespace vde::core {
+
+class CrushZone {
+public:
+    explicit CrushZone(const CrushZoneSettings& s) : s_(s) {}
+
+    // The zone's force, N, at a dynamic crush c (m, measured from the undamaged face): on the
+    // loading line when c is deeper than ever, else on the unloading line from the deepest point.
+    // Updates the deepest crush; c beyond max_crush_m is held there (the rigid contact takes over).
+    double force(double c);
+    // The permanent crush the zone shows once unloaded, m.
+    double residual_m() const { return residual_; }
+    double deepest_m() const { return deepest_; }
+    // Where the unloading line meets zero force: the undamaged face has moved in this far.
+    void repair() { deepest_ = residual_ = 0.0; }
+    const CrushZoneSettings& settings() const { return s_; }
+
+    // The loading line's force at crush c, N (for the unloading line's start).
+    double loading_force(double c) const { return s_.width_m * (s_.a_n_per_m + s_.b_n_per_m2 * c); }
+
+private:
+    CrushZoneSettings s_;
+    double deepest_ = 0.0;
+    double residual_ = 0.0;
+};
+
+} // namespace vde::core

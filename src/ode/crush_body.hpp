@@ -1,0 +1,50 @@
+// A car body's crush zones in the ODE world (issue 13): the body's contacts with objects that
+// fall in a zone are not rigid contacts but the zone's crush force, applied at the contact
+// before the step; the body box's penetration into what it hit is the zone's dynamic crush. Past
+// a zone's max crush the structure is rigid: a rigid contact takes the rest.
+#pragma once
+
+#include <vector>
+
+#include <ode/ode.h>
+
+#include "core/crush_zone.hpp"
+#include "ode/contact_log.hpp"
+#include "vde/vehicle_settings.hpp"
+
+namespace vde::ode {
+
+class CrushBody final : public CrushSink {
+public:
+    CrushBody(const std::vector<CrushZoneSettings>& zones, dBodyID chassis, const PartyTag* tag);
+
+    bool take(dContactGeom& geom, bool body_is_g1, const PartyTag* other) override;
+    // After the collision phase: each zone's force on the body (and the reaction on a movable
+    // other) for the step, and its record in the log.
+    void apply(ContactLog& log, double step_s);
+
+    bool empty() const { return zones_.empty(); }
+    const std::vector<core::CrushZone>& zones() const { return zones_; }
+    void repair();
+    // Carries a crash over to a rebuilt body (teleport, reset keep the damage).
+    void continue_from(const CrushBody& old) { zones_ = old.zones_; }
+
+private:
+    // The zone a contact belongs to from the side it pushes: the normal into the car, in the
+    // car's frame, within 45° of the zone's inward direction. -1: none.
+    int zone_of(const Vec3& normal_into_car) const;
+    struct Hit {
+        bool any = false;
+        double depth = 0.0;        // deepest penetration this step, m
+        Vec3 point, normal;        // of the deepest contact; normal into the car
+        dBodyID other = nullptr;   // the other side's body, if it moves
+        PartyTag other_tag;
+        bool other_is_terrain = true;
+    };
+    std::vector<core::CrushZone> zones_;
+    std::vector<Hit> hits_;
+    dBodyID chassis_;
+    const PartyTag* tag_;
+};
+
+} // namespace vde::ode
