@@ -60,7 +60,8 @@ double measure(const BenchArgs& args, const Case& c) {
     Simulation sim(world, config);
     const VehicleSettings car = load_vehicle(args.root + "/vehicles/corvette_c5.toml");
     for (int i = 0; i < c.cars; ++i) {
-        const VehicleId id = sim.add_vehicle(car, {{-100.0, 8.0 * i, 0.0}, 0.0});
+        // Rows of ten, 8 m apart side by side and 15 m apart front to back, on the flat middle.
+        const VehicleId id = sim.add_vehicle(car, {{-100.0 - 15.0 * (i / 10), 8.0 * (i % 10), 0.0}, 0.0});
         sim.set_inputs(id, {.throttle = 0.5, .steering = 0.05, .gear = 1, .automatic = true});
     }
     for (int i = 0; i < 500; ++i) sim.step();
@@ -83,8 +84,11 @@ int bench_command(const BenchArgs& args) {
         {"1 car, hills, quickstep", "worlds/hills.toml", SolverKind::quickstep, 1, 10.0},
         {"4 cars, hills, dantzig", "worlds/hills.toml", SolverKind::dantzig, 4, 5.0},
         {"1 car, hills + 5000 trees, 200 props", "worlds/hills.toml", SolverKind::dantzig, 1, 20.0, true},
+        // Issue 12's traffic sizes: faster than real time on one core at 100 cars.
+        {"16 cars, hills, dantzig", "worlds/hills.toml", SolverKind::dantzig, 16, 2.0},
+        {"100 cars, hills, dantzig", "worlds/hills.toml", SolverKind::dantzig, 100, 1.0},
     };
-    std::printf("%-40s %12s %12s %10s\n", "case (2 ms step)", "us/step", "x realtime", "goal");
+    std::printf("%-40s %12s %12s %12s %10s\n", "case (2 ms step)", "us/step", "us/car-step", "x realtime", "goal");
     bool all = true;
     double hills_dantzig = 0.0, with_wood = 0.0;
     for (const Case& c : cases) {
@@ -94,7 +98,8 @@ int bench_command(const BenchArgs& args) {
         const double realtime = 0.002 / per_step;
         const bool ok = realtime >= c.goal_realtime;
         all = all && ok;
-        std::printf("%-40s %12.1f %12.1f %7.0fx %s\n", c.name, per_step * 1e6, realtime, c.goal_realtime, ok ? "ok" : "MISSED");
+        std::printf("%-40s %12.1f %12.1f %12.1f %7.0fx %s\n", c.name, per_step * 1e6, per_step * 1e6 / c.cars, realtime,
+                    c.goal_realtime, ok ? "ok" : "MISSED");
     }
     // The objects' goal is relative: a wood far away adds at most 10 % to the car's step. A
     // difference of a few per cent drowns in the machine's other load, so the two cases are
@@ -106,7 +111,8 @@ int bench_command(const BenchArgs& args) {
     const double extra = with_wood / hills_dantzig - 1.0;
     const bool wood_ok = extra <= 0.10;
     all = all && wood_ok;
-    std::printf("%-40s %11.1f%% %12s %9s %s\n", "  extra cost of the far objects", 100.0 * extra, "", "<= 10%", wood_ok ? "ok" : "MISSED");
+    std::printf("%-40s %11.1f%% %12s %12s %9s %s\n", "  extra cost of the far objects", 100.0 * extra, "", "", "<= 10%",
+                wood_ok ? "ok" : "MISSED");
     return all ? exit_ok : exit_failure;
 }
 

@@ -53,7 +53,7 @@ std::vector<CrushZoneSettings> read_crush_zones(TableReader& top) {
     return out;
 }
 
-void check_crush_zones(const VehicleSettings& v, const std::string& file, double step_s) {
+void check_crush_zones(const VehicleSettings& v, const std::string& file) {
     for (std::size_t k = 0; k < v.crush_zones.size(); ++k) {
         const CrushZoneSettings& z = v.crush_zones[k];
         const std::string key = "crush_zones[" + std::to_string(k + 1) + "].";
@@ -75,15 +75,6 @@ void check_crush_zones(const VehicleSettings& v, const std::string& file, double
         for (std::size_t j = 0; j < k; ++j)
             if (v.crush_zones[j].side == z.side)
                 throw FileError(file, 0, key + "side", "a second zone on the same side: each side has at most one");
-        // The unloading spring k = w·rebound_b acts on the whole car as an explicit force: with
-        // ω = sqrt(k/m), a step h is stable for ωh < 2; keep ωh under 1 for accuracy.
-        const double k_unload = z.width_m * z.rebound_b_n_per_m2;
-        const double omega_h = std::sqrt(k_unload / v.body.curb_mass_kg) * step_s;
-        if (!(omega_h < 1.0))
-            throw FileError(file, 0, key + "rebound_b_n_per_m2",
-                            "too stiff for a " + num(step_s * 1000.0) + " ms step on a " + num(v.body.curb_mass_kg) +
-                                " kg car: sqrt(width·rebound_b / mass)·step = " + num(omega_h) +
-                                " (expected below 1); use a softer rebound or a shorter step");
     }
 }
 

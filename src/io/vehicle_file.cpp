@@ -959,14 +959,14 @@ VehicleSettings load_vehicle(const std::string& path, const FileOverrides& overr
     top.finish();
 
     check_rules(s, at, SimulationConfig{}.step_s);
-    io::check_crush_zones(s, path, SimulationConfig{}.step_s);
+    io::check_crush_zones(s, path);
     core::check_gameplay(s, path); // the ranges were checked as read; this adds the clutch rule
     return s;
 }
 
 void validate_vehicle(const VehicleSettings& settings, double step_s) {
     check_rules(settings, Locator(settings.source_path.empty() ? "<code>" : settings.source_path), step_s);
-    io::check_crush_zones(settings, settings.source_path.empty() ? "<code>" : settings.source_path, step_s);
+    io::check_crush_zones(settings, settings.source_path.empty() ? "<code>" : settings.source_path);
     core::check_gameplay(settings, settings.source_path.empty() ? "<code>" : settings.source_path);
 }
 

@@ -12,9 +12,19 @@ namespace {
 constexpr double zone_cone_cos = 0.7071;
 } // namespace
 
-CrushBody::CrushBody(const std::vector<CrushZoneSettings>& zones, dBodyID chassis, const PartyTag* tag)
+CrushBody::CrushBody(const std::vector<CrushZoneSettings>& zones, dBodyID chassis, const PartyTag* tag,
+                     double mass_kg, double step_s)
     : chassis_(chassis), tag_(tag) {
-    for (const CrushZoneSettings& z : zones) zones_.emplace_back(z);
+    // The zone's force is explicit: a spring k on the car's mass m integrates stably while
+    // sqrt(k/m)·h < 2. Past sqrt(k/m)·h = 0.7 the law's slopes are softened to k = m/(2h²): a long
+    // step gives a springier crash rather than an unstable one (at 2 ms no shipped car's zone is
+    // touched; docs/crash.md).
+    const double k_max = 0.5 * mass_kg / (step_s * step_s);
+    for (CrushZoneSettings z : zones) {
+        z.rebound_b_n_per_m2 = std::min(z.rebound_b_n_per_m2, k_max / z.width_m);
+        z.b_n_per_m2 = std::min(z.b_n_per_m2, z.rebound_b_n_per_m2);
+        zones_.emplace_back(z);
+    }
     hits_.resize(zones_.size());
 }
 

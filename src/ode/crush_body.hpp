@@ -16,7 +16,9 @@ namespace vde::ode {
 
 class CrushBody final : public CrushSink {
 public:
-    CrushBody(const std::vector<CrushZoneSettings>& zones, dBodyID chassis, const PartyTag* tag);
+    // mass_kg: the whole car's, step_s: the simulation's (see the stiffness cap in the .cpp).
+    CrushBody(const std::vector<CrushZoneSettings>& zones, dBodyID chassis, const PartyTag* tag, double mass_kg,
+              double step_s);
 
     bool take(dContactGeom& geom, bool body_is_g1, const PartyTag* other) override;
     // After the collision phase: each zone's force on the body (and the reaction on a movable

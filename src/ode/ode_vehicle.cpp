@@ -129,7 +129,8 @@ OdeVehicle::OdeVehicle(const VehicleSettings& settings, const StepEnvironment& e
     tags_.resize(1 + static_cast<std::size_t>(n));
     tags_[0] = {ContactOther::vehicle, index, -1};
     if (!settings_.crush_zones.empty()) {
-        crush_ = std::make_unique<CrushBody>(settings_.crush_zones, chassis_, &tags_[0]);
+        crush_ = std::make_unique<CrushBody>(settings_.crush_zones, chassis_, &tags_[0], settings_.body.curb_mass_kg,
+                                             env.step_s);
         tags_[0].crush = crush_.get();
     }
     dGeomSetData(chassis_geom_, &tags_[0]);

@@ -244,6 +244,9 @@ void WorldObjects::collide_pair(dGeomID a, dGeomID b, ContactLog& log, dJointGro
         return t && t->kind == ContactOther::object && objects_[static_cast<std::size_t>(t->id)].shape == ObjectShape::ramp;
     };
     auto is_wheel = [](const PartyTag* t) { return t && t->kind == ContactOther::vehicle && t->part >= 0; };
+    auto is_static = [&](const PartyTag* t) {
+        return t && t->kind == ContactOther::object && objects_[static_cast<std::size_t>(t->id)].mass_kg == 0.0;
+    };
     if ((is_wheel(ta) && is_ramp(tb)) || (is_wheel(tb) && is_ramp(ta))) return; // the tyre's own contact
     std::array<dContactGeom, max_contacts_per_pair> raw{};
     const int n = dCollide(a, b, max_contacts_per_pair, raw.data(), sizeof(dContactGeom));
@@ -255,9 +258,10 @@ void WorldObjects::collide_pair(dGeomID a, dGeomID b, ContactLog& log, dJointGro
         }
     const ContactMaterial ma = material_of(ta), mb = material_of(tb);
     for (int i = 0; i < n; ++i) {
-        // A car body's crush zone takes what it hits softly, until it has given its full depth.
-        if (ta && ta->crush && tb && tb->kind == ContactOther::object && ta->crush->take(raw[i], true, tb)) continue;
-        if (tb && tb->crush && ta && ta->kind == ContactOther::object && tb->crush->take(raw[i], false, ta)) continue;
+        // A car body's crush zone takes what fixed objects it hits softly, until it has given its
+        // full depth. A prop is too light to crush a car: its contact stays rigid.
+        if (ta && ta->crush && is_static(tb) && ta->crush->take(raw[i], true, tb)) continue;
+        if (tb && tb->crush && is_static(ta) && tb->crush->take(raw[i], false, ta)) continue;
         log.add(world_, contacts, raw[i], ta, tb, ma, mb);
     }
 }
