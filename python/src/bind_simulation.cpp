@@ -50,7 +50,10 @@ void bind_simulation(py::module_& m) {
         .def_readonly("longitudinal_force_n", &WheelState::longitudinal_force_n)
         .def_readonly("lateral_force_n", &WheelState::lateral_force_n)
         .def_readonly("suspension_travel_m", &WheelState::suspension_travel_m)
-        .def_readonly("in_contact", &WheelState::in_contact);
+        .def_readonly("in_contact", &WheelState::in_contact)
+        .def_readonly("surface", &WheelState::surface)
+        .def_property_readonly("surface_class",
+                               [](const WheelState& w) { return std::string(surface_class_name(w.surface_class)); });
 
     py::class_<VehicleState>(m, "VehicleState", "One car after a step, SI units (vde/vehicle_state.hpp)")
         .def_readonly("time_s", &VehicleState::time_s)

@@ -59,7 +59,7 @@ Tangents tangents(double yaw, double pitch, double roll) {
 
 AnalyticVehicle::AnalyticVehicle(const VehicleSettings& settings, const Ground& ground, const WorldSettings& world,
                                  double step_s, const Pose& pose)
-    : settings_(settings), ground_(&ground), gravity_(world.gravity_m_s2), friction_scale_(world.friction_scale),
+    : settings_(settings), ground_(&ground), gravity_(world.gravity_m_s2),
       h_(step_s), air_density_(world.air_density_kg_m3), geo_(make_car_geometry(settings_, world.gravity_m_s2)),
       core_(std::make_unique<core::VehicleCore>(settings_, step_s)), suspension_(geo_, step_s) {
     yaw_ = pose.yaw_rad;
@@ -82,6 +82,7 @@ AnalyticVehicle::GroundPlane AnalyticVehicle::ground_plane(double x, double y, d
         double wx = 0.0, wy = 0.0;
         rotate_z(yaw, geo_.x_from_cg_m[i], geo_.y_from_cg_m[i], wx, wy);
         p.wheel_height_m[i] = ground_->height(x + wx, y + wy);
+        p.surface[i] = ground_->surfaces().surface_at(x + wx, y + wy);
     }
     const auto& z = p.wheel_height_m;
     const double mean_track = 0.5 * (geo_.track_m[0] + geo_.track_m[1]);
@@ -123,7 +124,9 @@ void AnalyticVehicle::step() {
     for (std::size_t i = 0; i < 4; ++i) load_[i] += 0.5 * core_->axle_downforce_n()[i / 2];
 
     // Each contact's velocity in its wheel's frame, its slips, and the tyre's limits and stiffnesses.
-    std::array<double, 4> vx{}, cos_d{}, sin_d{}, ck{}, ca{};
+    // The grip of the surface under each wheel (friction_scale on a world without surfaces).
+    std::array<double, 4> vx{}, cos_d{}, sin_d{}, ck{}, ca{}, grip{};
+    for (std::size_t i = 0; i < 4; ++i) grip[i] = ground_->surfaces().grip_scale(start.surface[i]);
     std::array<core::FrictionLimits, 4> lim{};
     for (std::size_t i = 0; i < 4; ++i) {
         cos_d[i] = std::cos(steer_[i]);
@@ -148,6 +151,8 @@ void AnalyticVehicle::step() {
         samples_[i].ground_fy_n = std::sin(steer_[i]) * fx_[i] + std::cos(steer_[i]) * fy_[i];
         samples_[i].slip_angle_rad = slip_angle_[i];
         samples_[i].lateral_force_n = fy_[i];
+        samples_[i].grip_scale = grip[i];
+        samples_[i].rolling_resistance = ground_->surfaces().rolling_resistance(start.surface[i]);
     }
     const std::vector<core::WheelRequest>& req = core_->update(h, inputs_, samples_, state_.longitudinal_accel_m_s2);
 
@@ -172,7 +177,7 @@ void AnalyticVehicle::step() {
         // F_rr = Crr·Fz) resist the spin.
         wl.friction_nm = req[i].resist_nm;
         wl.slip_stiffness_n_s_per_m = ck[i] / std::max(std::abs(vx[i]), stiffness_speed_floor_m_s);
-        wl.force_limit_n = lim[i].longitudinal * friction_scale_ * load_[i];
+        wl.force_limit_n = lim[i].longitudinal * grip[i] * load_[i];
         wl.cos_steer = cos_d[i];
         wl.vx_offset_m_s = vx[i] - cos_d[i] * u_;
     }
@@ -190,7 +195,7 @@ void AnalyticVehicle::step() {
         std::array<WheelLateral, 4> lat{};
         for (std::size_t i = 0; i < 4; ++i)
             lat[i] = {geo_.x_from_cg_m[i], geo_.y_from_cg_m[i], steer_[i], fx_[i], ca[i],
-                      lim[i].lateral * friction_scale_ * load_[i]};
+                      lim[i].lateral * grip[i] * load_[i]};
         const LateralStep t = two_track_step(M, geo_.yaw_inertia_kgm2, u_new, v_, r_, drag_y + grav_y, 0.0, lat, h);
         v_new = v_ + w * (t.v_m_s - v_);
         r_new = r_ + w * (t.r_rad_s - r_);
@@ -298,6 +303,8 @@ void AnalyticVehicle::update_state(double ax, double ay, double blend) {
         ws.lateral_force_n = fy_[i];
         ws.suspension_travel_m = suspension_.travel(static_cast<int>(i));
         ws.in_contact = true;
+        ws.surface = plane_.surface[i];
+        ws.surface_class = ground_->surfaces().surface_class(plane_.surface[i]);
     }
     s.distance_m = distance_;
     state_ = std::move(s);

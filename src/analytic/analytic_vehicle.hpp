@@ -51,13 +51,14 @@ private:
         double pitch_rad = 0.0; // nose up positive
         double roll_rad = 0.0;  // left side up positive
         Vec3 forward, left, normal; // unit tangent along the heading, across it, and the normal
+        std::array<int, 4> surface{-1, -1, -1, -1}; // under each wheel (core/surface_lookup.hpp)
     };
     GroundPlane ground_plane(double x, double y, double yaw) const;
     void update_state(double ax_m_s2, double ay_m_s2, double blend);
 
     VehicleSettings settings_;
     const Ground* ground_;
-    double gravity_, friction_scale_, h_;
+    double gravity_, h_;
     double air_density_; // kg/m³
     CarGeometry geo_;
     std::unique_ptr<core::VehicleCore> core_;

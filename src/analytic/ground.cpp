@@ -8,7 +8,7 @@
 
 namespace vde::analytic {
 
-Ground::Ground(const WorldSettings& world) : world_(world) {
+Ground::Ground(const WorldSettings& world) : world_(world), surfaces_(world) {
     if (world.kind != TerrainKind::flat_plane) grid_.emplace(core::HeightGrid::from_world(world));
 }
 

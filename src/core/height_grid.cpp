@@ -12,6 +12,7 @@
 #include <stb_image.h>
 
 #include "core/regular_file.hpp"
+#include "core/road_flattening.hpp"
 #include "core/terrain_budget.hpp"
 #include "vde/errors.hpp"
 
@@ -259,6 +260,15 @@ HeightGrid HeightGrid::from_image(const GreyImage& image, double size_x_m, doubl
 }
 
 HeightGrid HeightGrid::from_world(const WorldSettings& world) {
+    HeightGrid g = terrain_of(world);
+    if (!world.roads.empty()) {
+        RoadNetwork roads(world.roads);
+        flatten_roads(g, roads);
+    }
+    return g;
+}
+
+HeightGrid HeightGrid::terrain_of(const WorldSettings& world) {
     switch (world.kind) {
     case TerrainKind::flat_trimesh:
         return flat(world.size_x_m, world.size_y_m, world.grid_spacing_m, world.base_height_m,

@@ -69,10 +69,13 @@ public:
     // base + value·scale + grade·x.
     static HeightGrid from_image(const GreyImage& image, double size_x_m, double size_y_m,
                                  double height_scale_m, double base_height_m, double grade = 0.0);
-    // The grid for a trimesh world (flat_trimesh or heightmap). Throws vde::FileError (key
+    // The grid for a trimesh world (flat_trimesh or heightmap), with the world's roads pressed in
+    // (core/road_flattening.hpp). Throws vde::FileError (key
     // terrain.heightmap, line 0, file = the world's source_path) when the image cannot be loaded,
     // and std::invalid_argument for a plane or for sizes the file loader would refuse.
     static HeightGrid from_world(const WorldSettings& world);
+    // The same without the roads: the terrain as its file describes it.
+    static HeightGrid terrain_of(const WorldSettings& world);
 
     int nx() const { return nx_; }                  // vertices along x
     int ny() const { return ny_; }                  // vertices along y
@@ -83,6 +86,8 @@ public:
     double vertex_x(int i) const { return xs_[static_cast<std::size_t>(i)]; }
     double vertex_y(int k) const { return ys_[static_cast<std::size_t>(k)]; }
     double vertex_height(int i, int k) const { return z_[index(i, k)]; }
+    // Sets a vertex's height (m), rounded to the nearest float as every vertex is.
+    void set_vertex_height(int i, int k, double z) { set_height(i, k, z); }
     double min_height() const;
     double max_height() const;
 

@@ -94,7 +94,9 @@ const std::vector<WheelRequest>& VehicleCore::update(double dt_s, const DriverIn
         r.drive_nm = drive[i];
         // Rolling resistance grows with the tyre's rolling speed |omega R| (tyre_curve.hpp).
         const double radius = axle_of(static_cast<int>(i)).wheel_radius_m;
-        const double crr = tyres_[i]->rolling_resistance(std::abs(omega_[i]) * radius);
+        // The surface's coefficient adds to the tyre's (0 on the base surface of every world
+        // without surfaces, so the sum is the tyre's own bit for bit).
+        const double crr = tyres_[i]->rolling_resistance(std::abs(omega_[i]) * radius) + wheels[i].rolling_resistance;
         r.resist_nm = brake_[i] + crr * wheels[i].load_n * radius;
         r.anti_roll_n = scratch_[i];
         r.linkage_n = linkage_n_[i];

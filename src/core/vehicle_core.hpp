@@ -36,6 +36,10 @@ struct WheelSample {
     double ground_fy_n = 0.0; // tyre force on the wheel along the body's y (left), 0 off the ground, N
     double slip_angle_rad = 0.0;  // 0 off the ground, rad
     double lateral_force_n = 0.0; // tyre force across the wheel's heading, positive left, 0 off the ground, N
+    // The surface under the wheel (core/surface_lookup.hpp). The model scales the tyre's friction
+    // limits by grip_scale; the core adds rolling_resistance to the tyre's own coefficient.
+    double grip_scale = 1.0;          // dimensionless
+    double rolling_resistance = 0.0;  // extra Crr, force / load, dimensionless
 };
 
 // What the model must apply at one wheel this step.

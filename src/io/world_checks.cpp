@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/height_grid.hpp"
+#include "core/surface_map.hpp"
 #include "core/terrain_budget.hpp"
 #include "io/world_ranges.hpp"
 #include "vde/files.hpp"
@@ -36,6 +37,78 @@ public:
 private:
     std::string file_;
 };
+
+// Surface types, the base surface, the surface map, polygons and roads (vde/surfaces.hpp).
+void check_surfaces(const WorldCheck& c, const WorldSettings& w) {
+    namespace r = io::world_range;
+    const int types = static_cast<int>(w.surfaces.size());
+    auto check_index = [&](const std::string& key, int s, bool base_allowed) {
+        if (!(s >= (base_allowed ? -1 : 0) && s < types))
+            c.fail(key, "surface index " + std::to_string(s) + " is not one of the world's " + std::to_string(types) +
+                            " surfaces" + (base_allowed ? " (or -1, the base surface)" : ""));
+    };
+    for (int k = 0; k < types; ++k) {
+        const SurfaceType& s = w.surfaces[static_cast<std::size_t>(k)];
+        const std::string key = "surfaces[" + std::to_string(k + 1) + "].";
+        if (s.name.empty()) c.fail(key + "name", "expected a non-empty surface name");
+        for (int j = 0; j < k; ++j)
+            if (w.surfaces[static_cast<std::size_t>(j)].name == s.name)
+                c.fail(key + "name", "surface \"" + s.name + "\" is already defined (names must be unique)");
+        c.range((key + "grip_scale").c_str(), s.grip_scale, r::grip_scale);
+        c.range((key + "rolling_resistance").c_str(), s.rolling_resistance, r::rolling_resistance);
+        const int cls = static_cast<int>(s.surface_class);
+        if (cls < 0 || cls > static_cast<int>(SurfaceClass::ice))
+            c.fail(key + "class", "unknown surface class " + std::to_string(cls));
+    }
+    check_index("environment.base_surface", w.base_surface, true);
+    if (w.base_surface >= 0 && w.friction_scale != w.surfaces[static_cast<std::size_t>(w.base_surface)].grip_scale)
+        c.fail("environment.friction_scale", "expected the base surface's grip_scale (" +
+                                                 num(w.surfaces[static_cast<std::size_t>(w.base_surface)].grip_scale) +
+                                                 "), got " + num(w.friction_scale));
+    const SurfaceMap& m = w.surface_map;
+    if (!m.image.empty()) {
+        const int max_px = core::max_surface_map_pixels_per_side;
+        if (m.width_px < 1 || m.width_px > max_px || m.height_px < 1 || m.height_px > max_px)
+            c.fail("surface_map.width_px", "expected 1 to " + std::to_string(max_px) + " pixels on each side, got " +
+                                               std::to_string(m.width_px) + " x " + std::to_string(m.height_px));
+        c.range("surface_map.centre_x_m", m.centre_x_m, r::place);
+        c.range("surface_map.centre_y_m", m.centre_y_m, r::place);
+        c.range("surface_map.size_x_m", m.size_x_m, r::map_size);
+        c.range("surface_map.size_y_m", m.size_y_m, r::map_size);
+        for (std::size_t k = 0; k < m.colours.size(); ++k)
+            check_index("surface_map.colours[" + std::to_string(k + 1) + "].surface", m.colours[k].surface, false);
+    }
+    auto corners = [&](const std::string& key, const std::vector<double>& xs, const std::vector<double>& ys,
+                       std::size_t min_count) {
+        if (xs.size() != ys.size())
+            c.fail(key, "x_m has " + std::to_string(xs.size()) + " values and y_m " + std::to_string(ys.size()));
+        if (xs.size() < min_count) c.fail(key, "expected at least " + std::to_string(min_count) + " points");
+        for (std::size_t k = 0; k < xs.size(); ++k) {
+            c.range(key.c_str(), xs[k], r::place);
+            c.range(key.c_str(), ys[k], r::place);
+        }
+    };
+    for (std::size_t k = 0; k < w.surface_polygons.size(); ++k) {
+        const SurfacePolygon& p = w.surface_polygons[k];
+        const std::string key = "surface_polygons[" + std::to_string(k + 1) + "].";
+        corners(key + "points", p.x_m, p.y_m, 3);
+        check_index(key + "surface", p.surface, false);
+    }
+    for (std::size_t k = 0; k < w.roads.size(); ++k) {
+        const Road& road = w.roads[k];
+        const std::string key = "roads[" + std::to_string(k + 1) + "].";
+        corners(key + "points", road.x_m, road.y_m, road.closed ? 3 : 2);
+        const std::size_t n = road.x_m.size();
+        for (std::size_t j = 0; j + 1 < n + (road.closed ? 1 : 0); ++j)
+            if (road.x_m[j] == road.x_m[(j + 1) % n] && road.y_m[j] == road.y_m[(j + 1) % n])
+                c.fail(key + "points", "points " + std::to_string(j + 1) + " and " + std::to_string((j + 1) % n + 1) +
+                                           " are the same; neighbouring points must differ");
+        c.range((key + "width_m").c_str(), road.width_m, r::road_width);
+        c.range((key + "shoulder_m").c_str(), road.shoulder_m, r::road_shoulder);
+        c.range((key + "height_smoothing_m").c_str(), road.height_smoothing_m, r::road_smoothing);
+        check_index(key + "surface", road.surface, true);
+    }
+}
 
 } // namespace
 
@@ -72,6 +145,7 @@ void validate_world(const WorldSettings& w) {
     c.range("environment.air_density_kg_m3", w.air_density_kg_m3, r::air_density);
     c.range("environment.friction_scale", w.friction_scale, r::friction_scale);
     c.range("environment.body_friction", w.body_friction, r::body_friction);
+    check_surfaces(c, w);
     for (std::size_t k = 0; k < w.fixed_boxes.size(); ++k) {
         const FixedBox& b = w.fixed_boxes[k];
         const std::string key = "fixed_boxes[" + std::to_string(k + 1) + "].";

@@ -11,6 +11,7 @@
 #include "io/toml_overrides.hpp"
 #include "io/toml_reader.hpp"
 #include "io/world_ranges.hpp"
+#include "io/world_surfaces.hpp"
 #include "vde/files.hpp"
 
 namespace vde {
@@ -131,10 +132,12 @@ WorldSettings load_world(const std::string& path, const FileOverrides& overrides
     }
     t.finish();
 
+    io::read_surfaces(top, path, w); // before [environment], whose base_surface names one
+
     io::TableReader env = top.table("environment");
     w.gravity_m_s2 = number(env, "gravity_m_s2", world_range::gravity);
     w.air_density_kg_m3 = number(env, "air_density_kg_m3", world_range::air_density);
-    w.friction_scale = number(env, "friction_scale", world_range::friction_scale);
+    io::read_base_surface(env, w); // friction_scale, or base_surface
     w.body_friction = number(env, "body_friction", world_range::body_friction);
     env.finish();
 

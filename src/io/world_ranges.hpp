@@ -22,4 +22,15 @@ inline constexpr Range air_density{0.0, 100.0, "air density, kg/m³"};
 inline constexpr Range friction_scale{0.0, 5.0, "grip relative to dry asphalt"};
 inline constexpr Range body_friction{0.0, 2.0, "friction coefficient of bodywork sliding on the ground"};
 
+// Surfaces (vde/surfaces.hpp, docs/world-format.md "Surfaces").
+inline constexpr Range grip_scale{0.0, 5.0, "tyre grip relative to dry asphalt"};
+// Added to the tyre's Crr: deep sand is about 0.3 (Wong, Theory of Ground Vehicles), 1 is far beyond any road.
+inline constexpr Range rolling_resistance{0.0, 1.0, "rolling-resistance coefficient added to the tyre's, force / load"};
+// Where surface maps, polygons and roads may lie: the largest terrain's half extent and more.
+inline constexpr Range place{-100000.0, 100000.0, "a world coordinate, m"};
+inline constexpr Range map_size{0.01, 200000.0, "surface map extent, m"};
+inline constexpr Range road_width{0.5, 100.0, "paved road width, m"};
+inline constexpr Range road_shoulder{0.0, 100.0, "road shoulder width on each side, m"};
+inline constexpr Range road_smoothing{0.0, 10000.0, "length of the road's height average, m"};
+
 } // namespace vde::io::world_range

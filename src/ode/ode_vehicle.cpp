@@ -54,6 +54,8 @@ struct OdeVehicle::Wheel {
     double body_fx = 0.0, body_fy = 0.0; // the same force along the chassis' x and y axes, N
     double steer = 0.0;
     double inertia = 0.0;       // spin inertia, kg·m²
+    int surface = -1;           // under the contact (or the wheel, off the ground), core/surface_lookup.hpp
+    SurfaceClass surface_class = SurfaceClass::asphalt;
 };
 
 OdeVehicle::OdeVehicle(const VehicleSettings& settings, const StepEnvironment& env, dSpaceID parent,
@@ -355,7 +357,7 @@ void OdeVehicle::apply_aero(double air_density) {
 }
 
 void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
-    const double scale = env.settings->friction_scale;
+    const core::SurfaceLookup& surfaces = env.terrain->surfaces();
     for (int i = 0; i < wheel_count(); ++i) {
         Wheel& w = *wheels_[i];
         w.has_contact_joint = false;
@@ -363,6 +365,12 @@ void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
         const Vec3 axle_dir = body_axis(w.body, 1);
         const auto contact =
             find_wheel_contact(w.geom, env.terrain->geom(), centre, axle_dir, axle(i).wheel_radius_m);
+        // The tyre grips as the surface under its contact point lets it (a world without surfaces:
+        // friction_scale everywhere, as before).
+        const Vec3 at = contact ? contact->position : centre;
+        w.surface = surfaces.surface_at(at.x, at.y);
+        w.surface_class = surfaces.surface_class(w.surface);
+        const double scale = surfaces.grip_scale(w.surface);
         if (!contact) continue;
         const Vec3 n = contact->normal;
         w.contact_normal = n;
@@ -441,6 +449,8 @@ void OdeVehicle::prepare_step(const StepEnvironment& env) {
         s.ground_fy_n = w.has_contact_joint ? w.body_fy : 0.0;
         s.slip_angle_rad = w.has_contact_joint ? w.slip_angle : 0.0;
         s.lateral_force_n = w.has_contact_joint ? w.fy : 0.0;
+        s.grip_scale = env.terrain->surfaces().grip_scale(w.surface);
+        s.rolling_resistance = env.terrain->surfaces().rolling_resistance(w.surface); // last step's surface
     }
     const std::vector<core::WheelRequest>& req =
         core_->update(env.step_s, inputs_, samples_, state_.longitudinal_accel_m_s2);
@@ -523,6 +533,8 @@ void OdeVehicle::update_state(double h, bool moved) {
         ws.lateral_force_n = w.fy;
         ws.suspension_travel_m = suspension_travel(i);
         ws.in_contact = w.has_contact_joint;
+        ws.surface = w.surface;
+        ws.surface_class = w.surface_class;
     }
     const Vec3 horizontal{s.velocity.x, s.velocity.y, 0.0};
     s.distance_m = state_.distance_m + (moved && time_s_ > 0.0 ? length(horizontal) * h : 0.0);

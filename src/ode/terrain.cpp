@@ -25,11 +25,13 @@ struct Terrain::Impl {
     std::vector<double> vertices;
     std::vector<dTriIndex> indices;
     Vec3 plane_normal{0.0, 0.0, 1.0}; // plane kind
+    std::optional<core::SurfaceLookup> surfaces;
 };
 
 Terrain::Terrain(const WorldSettings& world, dSpaceID space) : impl_(std::make_unique<Impl>()) {
     Impl& m = *impl_;
     m.world = world;
+    m.surfaces.emplace(world); // FileError for a bad surface map
     if (world.kind == TerrainKind::flat_plane) {
         // The plane z = base + grade·x, i.e. n·p = d with n ∝ (−grade, 0, 1).
         double s = 1.0 / std::sqrt(1.0 + world.slope_grade * world.slope_grade);
@@ -67,6 +69,8 @@ Terrain::~Terrain() {
 }
 
 dGeomID Terrain::geom() const { return impl_->geom; }
+
+const core::SurfaceLookup& Terrain::surfaces() const { return *impl_->surfaces; }
 
 bool Terrain::is_trimesh() const { return impl_->grid.has_value(); }
 

@@ -4,6 +4,7 @@
 #include <memory>
 #include <ode/ode.h>
 
+#include "core/surface_lookup.hpp"
 #include "vde/vehicle_settings.hpp"
 #include "vde/world_settings.hpp"
 
@@ -11,7 +12,7 @@ namespace vde::ode {
 
 class Terrain {
 public:
-    // Throws vde::FileError for a missing or unreadable heightmap.
+    // Throws vde::FileError for a missing or unreadable heightmap or surface map.
     Terrain(const WorldSettings& world, dSpaceID space);
     ~Terrain();
     Terrain(const Terrain&) = delete;
@@ -25,6 +26,8 @@ public:
     // terrain, the nearest edge's value.
     double height(double x, double y) const;
     Vec3 normal(double x, double y) const;
+    // The surface types laid over the ground (and their grip for an object's surface index).
+    const core::SurfaceLookup& surfaces() const;
 
 private:
     struct Impl;

@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "vde/surfaces.hpp"
 #include "vde/vehicle_settings.hpp"
 
 namespace vde {
@@ -34,6 +35,11 @@ struct WheelState {
     double lateral_force_n = 0.0;  // tyre force across the wheel heading, N
     double suspension_travel_m = 0.0; // compression from design ride height, positive in bump, m
     bool in_contact = false;
+    // The surface under the wheel's contact (vde/surfaces.hpp): an index into
+    // WorldSettings::surfaces (-1: the world's default base surface) and its class, for the
+    // tyre sound and the HUD. Off the ground: the surface below the wheel.
+    int surface = -1;
+    SurfaceClass surface_class = SurfaceClass::asphalt;
 };
 
 struct VehicleState {

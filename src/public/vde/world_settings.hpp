@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "vde/surfaces.hpp"
 #include "vde/world_objects.hpp"
 
 namespace vde {
@@ -32,11 +33,18 @@ struct WorldSettings {
     double grid_spacing_m = 0.0; // flat_trimesh: triangle grid spacing, m
     double gravity_m_s2 = 0.0;   // magnitude of gravity, m/s²
     double air_density_kg_m3 = 0.0; // rho, kg/m³
-    double friction_scale = 0.0; // surface grip relative to dry asphalt, dimensionless
+    double friction_scale = 0.0; // grip of the base surface relative to dry asphalt, dimensionless
+                                 // (with a named base_surface it equals that type's grip_scale)
     double body_friction = 0.0;  // bodywork sliding on this ground (a car on its roof or belly), mu, dimensionless
     double slope_grade = 0.0;    // extra rise per run along +x added to every kind, dimensionless
                                  // (files: plane and flat_trimesh; in code: make_slope_world)
     std::vector<FixedBox> fixed_boxes; // code only; empty for every world file
+    // Surfaces (vde/surfaces.hpp). All empty: the whole ground is the base surface.
+    std::vector<SurfaceType> surfaces;           // [[surfaces]], and those of surfaces_file
+    int base_surface = -1;                       // index into surfaces; -1: grip friction_scale, class asphalt
+    SurfaceMap surface_map;                      // [surface_map]; image empty: none
+    std::vector<SurfacePolygon> surface_polygons; // [[surface_polygons]]
+    std::vector<Road> roads;                     // [[roads]]
     std::vector<Material> materials;   // [[materials]]; objects name theirs
     std::vector<WorldObject> objects;  // [[objects]], then every [[scatter]] drawn out (load_world
                                        // expands them, so the list is all there is); ids are indices
