@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <deque>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <string>
 #include <tuple>
@@ -22,6 +24,9 @@
 #include "maneuvers/test_car.hpp"
 #include "support/fixtures.hpp"
 #include "support/temp_dir.hpp"
+
+#include <toml++/toml.h>
+#include <unistd.h>
 
 using namespace vde;
 
@@ -325,4 +330,57 @@ TEST(SurfaceDeterminism, ABaseSurfaceOfGripOneIsTheWorldWithoutSurfaces) {
     EXPECT_EQ(a.position.y, b.position.y);
     EXPECT_EQ(a.velocity.x, b.velocity.x);
     EXPECT_EQ(a.wheels[rear_left].spin_rad_s, b.wheels[rear_left].spin_rad_s);
+}
+
+TEST(SurfaceGripMagicFormula, LockedWheelsSlideAtTheFormulasSlidingFrictionTimesGrip) {
+    // The Corvette on the shipped Magic Formula tyre (tests/test_vehicle_tyre_model.cpp does the
+    // same on asphalt), braked to lock on an ice patch: the deceleration is
+    // grip × D sin(C atan(B − E (B − atan B))) × g, B = Kx / (C D), from the coefficient file.
+    namespace fs = std::filesystem;
+    const fs::path vehicles = fs::path(VDE_SOURCE_DIR) / "vehicles";
+    std::ifstream in(vehicles / "corvette_c5.toml");
+    std::string text, line;
+    bool skipping = false;
+    while (std::getline(in, line)) {
+        if (line == "[axles.tyre]") {
+            text += "[axles.tyre]\nmodel = \"magic_formula\"\nmagic_formula_file = \"tyres/tno_205_60r15_example.toml\"\n"
+                    "rolling_resistance = 0.010\nrolling_resistance_doubling_speed_m_s = 44.4\n";
+            skipping = true;
+            continue;
+        }
+        if (skipping && !line.empty() && line[0] == '[') skipping = false;
+        if (!skipping) text += line + "\n";
+    }
+    const fs::path path = vehicles / ("test_surface_mf_" + std::to_string(::getpid()) + ".toml.tmp");
+    std::ofstream(path) << text;
+    VehicleSettings v = load_vehicle(path.string());
+    fs::remove(path);
+    v.aids.abs = false;
+    const toml::table mf = toml::parse_file((vehicles / "tyres/tno_205_60r15_example.toml").string());
+    auto c = [&](const char* k) { return mf["magic_formula"][k].value<double>().value(); };
+    const double C = c("pcx1"), D = c("pdx1"), E = c("pex1");
+    const double B = c("pkx1") / (C * D);
+    const double slide = D * std::sin(C * std::atan(B - E * (B - std::atan(B))));
+    const WorldSettings w = patch_world("ice", -20.0, 1000.0, -30.0, 30.0);
+    const double closed = grip_of(w, "ice") * slide * w.gravity_m_s2;
+    for (Model model : {Model::ode, Model::analytic}) {
+        SimulationConfig cfg;
+        cfg.model = model;
+        Simulation sim(w, cfg);
+        const VehicleId id = sim.add_vehicle(v, {{0, 0, 0}, 0});
+        sim.set_velocity(id, 15.0);
+        sim.set_inputs(id, {.brake = 1.0, .gear = 0});
+        test::run_until(sim, 0.5); // to lock and settle
+        const double v0 = sim.state(id).forward_speed_m_s;
+        test::run_until(sim, 2.5); // 2 s of sliding
+        const double v1 = sim.state(id).forward_speed_m_s, vm = 0.5 * (v0 + v1);
+        const double decel = (v0 - v1) / 2.0;
+        // Plus the drag at the mean speed, ½ρCdA v² / m.
+        const double expected = closed + 0.5 * w.air_density_kg_m3 * v.aero.drag_coefficient * v.aero.frontal_area_m2 *
+                                             vm * vm / v.body.curb_mass_kg;
+        std::printf("[measured] Magic Formula tyre locked on ice (%s): %.4f m/s2, closed form %.4f m/s2\n", name_of(model),
+                    decel, expected);
+        // As on asphalt, the loads move from the formula's nominal one (pdx2): the 5 % band covers it.
+        EXPECT_NEAR(decel, expected, 0.05 * expected) << name_of(model);
+    }
 }
