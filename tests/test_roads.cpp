@@ -140,10 +140,12 @@ TEST(RoadFlattening, FlatAcrossTheRoadAndUntouchedBeyondTheShoulder) {
     std::printf("[measured] road across a 5 %% slope: paved surface within %.2e m of the centre-line height %.3f m\n",
                 worst_across, centre);
     EXPECT_LT(worst_across, 1e-5); // float rounding of the vertices only
-    // Beyond the shoulder (and a cell), bit for bit the terrain the file describes.
+    // Beyond the shoulder (which starts a cell diagonal past the paved edge), bit for bit the
+    // terrain the file describes.
+    const double untouched = 4.0 + std::hypot(1.0, 1.0) + 4.0 + 1e-6;
     for (int k = 0; k < after.ny(); ++k)
         for (int i = 0; i < after.nx(); ++i) {
-            if (std::abs(after.vertex_x(i) - 10.0) > 4.0 + 4.0 + 1e-6 || std::abs(after.vertex_y(k)) > 80.0 + 8.0 + 1e-6) {
+            if (std::abs(after.vertex_x(i) - 10.0) > untouched || std::abs(after.vertex_y(k)) > 80.0 + untouched) {
                 ASSERT_EQ(after.vertex_height(i, k), before.vertex_height(i, k)) << i << " " << k;
             }
         }
@@ -186,8 +188,10 @@ TEST(RoadFlattening, TheRoadFollowsTheTerrainAveragedAlongItsLength) {
     std::printf("[measured] 1 m bumps of 20 m wavelength: road averaged over 20 m stays within %.3f m of level\n", worst_avg);
     EXPECT_LT(worst_avg, 0.05 * amplitude);
     EXPECT_LT(worst_raw, 0.02 * amplitude); // the unaveraged road is the terrain (triangulated)
-    RoadNetwork net({averaged});
+    RoadNetwork net({averaged}, std::hypot(grid.dx(), grid.dy()));
     vde::core::flatten_roads(grid, net);
+    RoadNetwork narrow({averaged}); // no reach for the pad: refused rather than flattened short
+    EXPECT_THROW(vde::core::flatten_roads(grid, narrow), std::invalid_argument);
     EXPECT_NEAR(grid.height(0.0, 5.0), net.road(0).height_at(65.0), 1e-5); // s = 65 m is y = 5 m
     EXPECT_LT(std::abs(grid.height(2.0, 5.0)), 0.05 * amplitude);
 }
@@ -208,4 +212,57 @@ TEST(RoadSurface, ThePavementHasTheRoadsSurface) {
     EXPECT_EQ(look.surface_at(0.0, 0.0), 1);   // the infield
     EXPECT_EQ(look.surface_class(look.surface_at(0.0, -60.0)), vde::SurfaceClass::concrete);
     EXPECT_TRUE(look.roads().on_road(0.0, 60.0));
+}
+
+TEST(RoadFlattening, ARoadOverTheHillsIsLevelAcrossAndTheCarSitsLevelOnIt) {
+    // worlds/hills.toml's rolling hills east of x = 160 m (grades up to about 30 %), with a road
+    // laid over them in code: across its width the road is level, and an ODE car parked on it
+    // stands with no roll, every wheel on the ground.
+    vde::WorldSettings w = vde::load_world(vde::test::repo_path("worlds/hills.toml"));
+    Road r;
+    r.name = "hill road";
+    r.x_m = {170.0, 230.0, 290.0, 350.0};
+    r.y_m = {-150.0, -80.0, -120.0, -40.0};
+    r.width_m = 8.0;
+    r.shoulder_m = 5.0;
+    r.height_smoothing_m = 40.0;
+    w.roads.push_back(r);
+    vde::validate_world(w);
+    const vde::core::HeightGrid before = vde::core::HeightGrid::terrain_of(w);
+    const vde::core::HeightGrid grid = vde::core::HeightGrid::from_world(w);
+    const RoadNetwork net({r});
+    double worst_cross = 0.0, worst_terrain_cross = 0.0;
+    for (const auto& p : net.road(0).samples()) {
+        if (p.s_m < 10.0 || p.s_m > net.road(0).length_m() - 10.0) continue;
+        // 3.9 m either side of the centre, across the tangent: just inside the paved edges.
+        const double nx = -p.tangent_y, ny = p.tangent_x;
+        const double e = 3.9;
+        worst_cross = std::max(worst_cross, std::abs(grid.height(p.x_m + e * nx, p.y_m + e * ny) -
+                                                     grid.height(p.x_m - e * nx, p.y_m - e * ny)));
+        worst_terrain_cross = std::max(worst_terrain_cross, std::abs(before.height(p.x_m + e * nx, p.y_m + e * ny) -
+                                                                     before.height(p.x_m - e * nx, p.y_m - e * ny)));
+    }
+    std::printf("[measured] hill road: height difference across 7.8 m of pavement at most %.4f m (the hills there: %.3f m)\n",
+                worst_cross, worst_terrain_cross);
+    // A straight road is exactly level across (the slope test above); on these bends the grid's
+    // triangles interpolate the road's grade between vertices a few metres apart along it, which
+    // leaves a crossfall well under 1 % (a real road is built with about 2 % for drainage).
+    EXPECT_LT(worst_cross / 7.8, 0.01);
+    EXPECT_GT(worst_terrain_cross, 0.3); // the test means something: the hills do slope across the road
+
+    // Parked on the road half way along, heading along it.
+    const auto& mid = net.road(0).samples()[net.road(0).samples().size() / 2];
+    vde::Simulation sim(w);
+    const double yaw = std::atan2(mid.tangent_y, mid.tangent_x);
+    const vde::VehicleId id = sim.add_vehicle(vde::test::shipped_vehicle("corvette_c5"),
+                                              {{mid.x_m, mid.y_m, grid.height(mid.x_m, mid.y_m)}, yaw});
+    sim.set_inputs(id, {.brake = 1.0, .gear = 0});
+    vde::test::run_until(sim, 2.0);
+    const vde::VehicleState st = sim.state(id);
+    for (const vde::WheelState& ws : st.wheels) EXPECT_TRUE(ws.in_contact);
+    // Roll from the quaternion: the body's left axis has no vertical part on a level cross-section.
+    const vde::Quat q = st.orientation;
+    const double left_z = 2.0 * (q.y * q.z + q.w * q.x);
+    std::printf("[measured] car parked on the hill road: roll %.3f deg\n", std::asin(left_z) * 180.0 / pi);
+    EXPECT_LT(std::abs(std::asin(left_z)), 0.5 * pi / 180.0);
 }

@@ -262,7 +262,7 @@ HeightGrid HeightGrid::from_image(const GreyImage& image, double size_x_m, doubl
 HeightGrid HeightGrid::from_world(const WorldSettings& world) {
     HeightGrid g = terrain_of(world);
     if (!world.roads.empty()) {
-        RoadNetwork roads(world.roads);
+        RoadNetwork roads(world.roads, std::hypot(g.dx(), g.dy()));
         flatten_roads(g, roads);
     }
     return g;

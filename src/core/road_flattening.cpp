@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace vde::core {
 
@@ -33,11 +34,16 @@ std::vector<double> road_centre_heights(const RoadSpline& road, const HeightGrid
 
 void flatten_roads(HeightGrid& grid, RoadNetwork& roads) {
     if (roads.empty()) return;
+    const double pad = std::hypot(grid.dx(), grid.dy());
+    if (roads.extra_reach_m() < pad)
+        throw std::invalid_argument("flatten_roads: the RoadNetwork's extra_reach_m must be at least the grid's cell diagonal");
     // Every road's heights come from the untouched terrain, before any is pressed in.
     for (int r = 0; r < roads.size(); ++r) roads.road(r).set_heights(road_centre_heights(roads.road(r), grid));
     for (int r = 0; r < roads.size(); ++r) {
         const Road& road = roads.road(r).road();
-        const double half = 0.5 * road.width_m;
+        // Level out to one cell diagonal past the paved edge, so that every triangle with a point
+        // on the pavement has all three corners at the road's height.
+        const double half = 0.5 * road.width_m + pad;
         for (int k = 0; k < grid.ny(); ++k)
             for (int i = 0; i < grid.nx(); ++i) {
                 const CentreLinePoint p = roads.near_road(r, grid.vertex_x(i), grid.vertex_y(k));

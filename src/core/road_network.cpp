@@ -11,17 +11,18 @@ constexpr double infinity = std::numeric_limits<double>::infinity();
 constexpr double min_cell_m = 16.0;
 constexpr int max_cells_per_side = 1024;
 
-double reach_of(const Road& r) { return 0.5 * r.width_m + r.shoulder_m; }
+double reach_of(const Road& r, double extra) { return 0.5 * r.width_m + r.shoulder_m + extra; }
 } // namespace
 
-RoadNetwork::RoadNetwork(const std::vector<Road>& roads) {
+RoadNetwork::RoadNetwork(const std::vector<Road>& roads, double extra_reach_m)
+    : extra_reach_m_(std::max(0.0, extra_reach_m)) {
     if (roads.empty()) return;
     roads_.reserve(roads.size());
     for (const Road& r : roads) roads_.emplace_back(r, sample_spacing_m);
 
     double xmin = infinity, ymin = infinity, xmax = -infinity, ymax = -infinity;
     for (const RoadSpline& r : roads_) {
-        const double g = reach_of(r.road());
+        const double g = reach_of(r.road(), extra_reach_m_);
         for (const CentreLineSample& s : r.samples()) {
             xmin = std::min(xmin, s.x_m - g);
             xmax = std::max(xmax, s.x_m + g);
@@ -37,7 +38,7 @@ RoadNetwork::RoadNetwork(const std::vector<Road>& roads) {
     buckets_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), {});
     for (int k = 0; k < size(); ++k) {
         const RoadSpline& r = roads_[static_cast<std::size_t>(k)];
-        const double g = reach_of(r.road());
+        const double g = reach_of(r.road(), extra_reach_m_);
         const auto& s = r.samples();
         for (int seg = 0; seg < r.segment_count(); ++seg) {
             const CentreLineSample& a = s[static_cast<std::size_t>(seg)];
@@ -73,7 +74,7 @@ CentreLinePoint RoadNetwork::near_road(int k, double x, double y) const {
         const CentreLinePoint p = r.nearest_on_segment(ref.segment, x, y);
         if (p.distance_m < best.distance_m) best = p;
     }
-    if (best.distance_m > reach_of(r.road())) best.distance_m = infinity;
+    if (best.distance_m > reach_of(r.road(), extra_reach_m_)) best.distance_m = infinity;
     return best;
 }
 

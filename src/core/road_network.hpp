@@ -20,7 +20,9 @@ public:
 
     RoadNetwork() = default;
     // Throws std::invalid_argument as RoadSpline does (validate_world refuses such roads first).
-    explicit RoadNetwork(const std::vector<Road>& roads);
+    // extra_reach_m widens what near_road sees beyond each road's half width + shoulder (the
+    // flattening's pad, road_flattening.hpp), m.
+    explicit RoadNetwork(const std::vector<Road>& roads, double extra_reach_m = 0.0);
 
     bool empty() const { return roads_.empty(); }
     int size() const { return static_cast<int>(roads_.size()); }
@@ -41,9 +43,10 @@ public:
     // (x, y), with the nearest point of its centre line; extra_m ≤ the largest shoulder (the
     // bucket grid's reach). {-1} when none.
     Hit covering(double x, double y, double extra_m = 0.0) const;
-    // Road k's nearest centre-line point if it lies within its half width + its shoulder, else
-    // distance_m = +infinity (the bucket grid's reach).
+    // Road k's nearest centre-line point if it lies within its half width + its shoulder +
+    // extra_reach_m(), else distance_m = +infinity (the bucket grid's reach).
     CentreLinePoint near_road(int k, double x, double y) const;
+    double extra_reach_m() const { return extra_reach_m_; }
 
 private:
     struct SegmentRef {
@@ -53,6 +56,7 @@ private:
     const std::vector<SegmentRef>* bucket(double x, double y) const;
 
     std::vector<RoadSpline> roads_;
+    double extra_reach_m_ = 0.0;
     // Buckets of cell_m squares from (x0, y0); each lists the segments whose box, grown by the
     // road's half width + shoulder, touches it.
     double x0_ = 0.0, y0_ = 0.0, cell_m_ = 1.0;
