@@ -30,6 +30,10 @@
 
 using namespace vde;
 
+// Debian's libstb (which libvde links) carries stb_image_write; declared here as the header's
+// implementation section would declare it.
+extern "C" int stbi_write_png(char const* filename, int w, int h, int comp, const void* data, int stride_in_bytes);
+
 namespace {
 
 const std::string standard = test::repo_path("worlds/surfaces/standard.toml");
@@ -141,6 +145,34 @@ TEST(SurfaceLookup, PolygonsOverRoadsOverTheMapOverTheBase) {
     EXPECT_EQ(look.grip_scale(-1), 0.5);         // -1 is the base surface, here grass
     EXPECT_EQ(look.surface_class(-1), SurfaceClass::grass);
     EXPECT_EQ(look.surface_at(std::nan(""), 0.0), 2);
+}
+
+TEST(SurfaceLookup, AnRgbMapFromAWorldFile) {
+    // A 3 x 2 RGB map painted in the colours of a track: grey asphalt, green grass, brown mud.
+    test::TempDir dir;
+    const unsigned char rgb[] = {128, 128, 128, 0, 160, 0, 120, 80, 40,   // top row (north)
+                                 0,   160, 0,   128, 128, 128, 128, 128, 128};
+    ASSERT_NE(stbi_write_png(dir.file("track.png").c_str(), 3, 2, 3, rgb, 9), 0);
+    const std::string text =
+        "name = \"RGB\"\nsurfaces_file = \"" + standard +
+        "\"\n[terrain]\nkind = \"plane\"\nbase_height_m = 0\nslope_grade = 0\n"
+        "[surface_map]\nimage = \"track.png\"\nwidth_px = 3\nheight_px = 2\ncentre_x_m = 0\ncentre_y_m = 0\n"
+        "size_x_m = 30\nsize_y_m = 20\n"
+        "[[surface_map.colours]]\ncolour = [128, 128, 128]\nsurface = \"dry_asphalt\"\n"
+        "[[surface_map.colours]]\ncolour = [0, 160, 0]\nsurface = \"grass\"\n"
+        "[[surface_map.colours]]\ncolour = [120, 80, 40]\nsurface = \"mud\"\n"
+        "[environment]\ngravity_m_s2 = 9.81\nair_density_kg_m3 = 1.225\nfriction_scale = 1.0\nbody_friction = 0.5\n";
+    const WorldSettings w = load_world(dir.write("rgb.toml", text));
+    const core::SurfaceLookup look(w);
+    auto name = [&](double x, double y) { return w.surfaces[static_cast<std::size_t>(look.surface_at(x, y))].name; };
+    // Cells are 10 m square; the top row spans y 0..10, the bottom row -10..0.
+    EXPECT_EQ(name(-10.0, 5.0), "dry_asphalt");
+    EXPECT_EQ(name(0.0, 5.0), "grass");
+    EXPECT_EQ(name(10.0, 5.0), "mud");
+    EXPECT_EQ(name(-10.0, -5.0), "grass");
+    EXPECT_EQ(name(10.0, -5.0), "dry_asphalt");
+    EXPECT_EQ(look.surface_at(20.0, 0.0), -1); // off the map: the default base
+    EXPECT_EQ(look.surface_class(look.surface_at(10.0, 5.0)), SurfaceClass::mud);
 }
 
 TEST(SurfaceLookup, TheStandardFileCarriesEveryClass) {
