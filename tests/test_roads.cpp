@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <numbers>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "core/road_spline.hpp"
 #include "core/surface_lookup.hpp"
 #include "support/fixtures.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -265,4 +267,63 @@ TEST(RoadFlattening, ARoadOverTheHillsIsLevelAcrossAndTheCarSitsLevelOnIt) {
     const double left_z = 2.0 * (q.y * q.z + q.w * q.x);
     std::printf("[measured] car parked on the hill road: roll %.3f deg\n", std::asin(left_z) * 180.0 / pi);
     EXPECT_LT(std::abs(std::asin(left_z)), 0.5 * pi / 180.0);
+}
+
+TEST(RoadScatter, ScatteredObjectsKeepOffThePavement) {
+    // A wood scattered over a road: no tree's footprint reaches the pavement, and the same file
+    // scattered without the road has trees there (so the road really removed them).
+    vde::test::TempDir dir;
+    const std::string base = R"(name = "wood and road"
+[terrain]
+kind = "plane"
+base_height_m = 0.0
+slope_grade = 0.0
+[environment]
+gravity_m_s2 = 9.81
+air_density_kg_m3 = 1.225
+friction_scale = 1.0
+body_friction = 0.5
+[[materials]]
+name = "wood"
+friction = 0.6
+restitution = 0.1
+[[scatter]]
+shape = "tree"
+radius_m = 0.3
+height_m = 6.0
+crown_radius_m = 2.5
+material = "wood"
+region_m = [-100.0, -100.0, 100.0, 100.0]
+density_per_ha = 40.0
+size_jitter = 0.0
+keep_out_m = 0.0
+seed = 3
+)";
+    const std::string road = R"([[surfaces]]
+name = "dry_asphalt"
+grip_scale = 1.0
+rolling_resistance = 0.0
+class = "asphalt"
+[[roads]]
+name = "through the wood"
+closed = false
+points = [[-120.0, -30.0], [0.0, 10.0], [120.0, -30.0]]
+width_m = 8.0
+shoulder_m = 2.0
+height_smoothing_m = 0.0
+surface = "dry_asphalt"
+)";
+    const vde::WorldSettings with = vde::load_world(dir.write("with.toml", base + road));
+    const vde::WorldSettings without = vde::load_world(dir.write("without.toml", base));
+    const RoadNetwork net(with.roads);
+    int on_pavement_without = 0;
+    for (const vde::WorldObject& o : without.objects) on_pavement_without += net.on_road(o.x_m, o.y_m, o.radius_m);
+    for (const vde::WorldObject& o : with.objects) EXPECT_GT(net.distance_to_road(o.x_m, o.y_m), o.radius_m);
+    std::printf("[measured] scatter over a road: %zu trees with it, %zu without (%d of those on the pavement)\n",
+                with.objects.size(), without.objects.size(), on_pavement_without);
+    EXPECT_GT(on_pavement_without, 0);
+    // Dropped, not redrawn: at least those, and no more than the trees whose footprint (the
+    // scatter's, a crown's radius for a tree) reaches the pavement.
+    EXPECT_LE(with.objects.size() + static_cast<std::size_t>(on_pavement_without), without.objects.size());
+    EXPECT_GT(with.objects.size(), without.objects.size() * 8 / 10);
 }

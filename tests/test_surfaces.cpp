@@ -416,3 +416,15 @@ TEST(SurfaceGripMagicFormula, LockedWheelsSlideAtTheFormulasSlidingFrictionTimes
         EXPECT_NEAR(decel, expected, 0.05 * expected) << name_of(model);
     }
 }
+
+TEST(SurfaceLookup, AnObjectsSurfaceIndexGivesItsGrip) {
+    // What the ODE world asks for a ramp's top (WorldObject::surface): any index, -1 the base.
+    const WorldSettings w = patch_world("ice", 0, 1, 0, 1);
+    const core::SurfaceLookup look(w);
+    for (int k = 0; k < static_cast<int>(w.surfaces.size()); ++k) {
+        EXPECT_EQ(look.grip_scale(k), w.surfaces[static_cast<std::size_t>(k)].grip_scale);
+        EXPECT_EQ(look.rolling_resistance(k), w.surfaces[static_cast<std::size_t>(k)].rolling_resistance);
+        EXPECT_EQ(look.surface_class(k), w.surfaces[static_cast<std::size_t>(k)].surface_class);
+    }
+    EXPECT_EQ(look.grip_scale(-1), w.friction_scale);
+}
