@@ -10,6 +10,7 @@
 
 #include "core/collision_mesh.hpp"
 #include "core/object_scatter.hpp"
+#include "core/road_network.hpp"
 #include "io/world_ranges.hpp"
 
 namespace vde::io {
@@ -159,7 +160,11 @@ void read_world_objects(TableReader& top, const std::string& world_path, WorldSe
                 t.fail("density_per_ha", "this scatter draws " + std::to_string(n) + " objects; a world holds at most " +
                                              std::to_string(wr::max_objects) + " in all");
             t.finish();
-            for (const WorldObject& o : core::scatter_objects(s)) w.objects.push_back(o);
+            // Never on a road's pavement ([[roads]] are read before the objects).
+            const core::RoadNetwork roads(w.roads);
+            const core::PlacementBlocked on_road = [&roads](double x, double y, double r) { return roads.on_road(x, y, r); };
+            for (const WorldObject& o : core::scatter_objects(s, roads.empty() ? core::PlacementBlocked{} : on_road))
+                w.objects.push_back(o);
         }
     if (static_cast<long long>(w.objects.size()) > wr::max_objects)
         top.fail("objects", "at most " + std::to_string(wr::max_objects) + " objects in a world");

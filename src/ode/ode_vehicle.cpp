@@ -54,6 +54,8 @@ struct OdeVehicle::Wheel {
     double body_fx = 0.0, body_fy = 0.0; // the same force along the chassis' x and y axes, N
     double steer = 0.0;
     double inertia = 0.0;       // spin inertia, kg·m²
+    int surface = -1;           // under the contact (or the wheel, off the ground), core/surface_lookup.hpp
+    SurfaceClass surface_class = SurfaceClass::asphalt;
 };
 
 OdeVehicle::OdeVehicle(const VehicleSettings& settings, const StepEnvironment& env, dSpaceID parent,
@@ -365,7 +367,7 @@ void OdeVehicle::apply_aero(double air_density) {
 }
 
 void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
-    const double scale = env.settings->friction_scale;
+    const core::SurfaceLookup& surfaces = env.terrain->surfaces();
     for (int i = 0; i < wheel_count(); ++i) {
         Wheel& w = *wheels_[i];
         w.has_contact_joint = false;
@@ -373,6 +375,8 @@ void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
         const Vec3 axle_dir = body_axis(w.body, 1);
         auto contact = find_wheel_contact(w.geom, env.terrain->geom(), centre, axle_dir, axle(i).wheel_radius_m);
         dGeomID ground = env.terrain->geom();
+        bool on_ramp_top = false;
+        int ramp_surface = -1;
         if (env.objects)
             for (const WorldObjects::Drivable& d : env.objects->drivable()) {
                 // A ramp is ground too: the tyre stands on whichever surface it sinks into deepest.
@@ -380,8 +384,16 @@ void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
                 if (on_ramp && (!contact || on_ramp->depth > contact->depth)) {
                     contact = on_ramp;
                     ground = d.geom;
+                    on_ramp_top = true;
+                    ramp_surface = d.surface;
                 }
             }
+        // The tyre grips as the surface under its contact point lets it: a ramp's own, or the
+        // terrain's there (a world without surfaces: friction_scale everywhere, as before).
+        const Vec3 at = contact ? contact->position : centre;
+        w.surface = on_ramp_top ? ramp_surface : surfaces.surface_at(at.x, at.y);
+        w.surface_class = surfaces.surface_class(w.surface);
+        const double scale = surfaces.grip_scale(w.surface);
         if (!contact) continue;
         const Vec3 n = contact->normal;
         w.contact_normal = n;
@@ -461,6 +473,8 @@ void OdeVehicle::prepare_step(const StepEnvironment& env) {
         s.ground_fy_n = w.has_contact_joint ? w.body_fy : 0.0;
         s.slip_angle_rad = w.has_contact_joint ? w.slip_angle : 0.0;
         s.lateral_force_n = w.has_contact_joint ? w.fy : 0.0;
+        s.grip_scale = env.terrain->surfaces().grip_scale(w.surface);
+        s.rolling_resistance = env.terrain->surfaces().rolling_resistance(w.surface); // last step's surface
     }
     const std::vector<core::WheelRequest>& req =
         core_->update(env.step_s, inputs_, samples_, state_.longitudinal_accel_m_s2);
@@ -543,6 +557,8 @@ void OdeVehicle::update_state(double h, bool moved) {
         ws.lateral_force_n = w.fy;
         ws.suspension_travel_m = suspension_travel(i);
         ws.in_contact = w.has_contact_joint;
+        ws.surface = w.surface;
+        ws.surface_class = w.surface_class;
     }
     const Vec3 horizontal{s.velocity.x, s.velocity.y, 0.0};
     s.distance_m = state_.distance_m + (moved && time_s_ > 0.0 ? length(horizontal) * h : 0.0);
