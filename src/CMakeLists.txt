@@ -1,5 +1,6 @@
 # Two libraries, so an embedder links only what it needs:
-#   vde        the simulation: vehicle core, ODE car, analytic car, file readers, scenario runner
+#   vde        the simulation: vehicle core, ODE car, analytic car, file readers, scenario runner,
+#              AI drivers and races (src/ai, vde/ai.hpp)
 #   vde_bench  the test bench on top of it: maneuvers, validation, the model comparison and its
 #              SVG and Markdown writers (vde/maneuvers.hpp, vde/validation.hpp, vde/compare.hpp)
 # Public headers live in src/public/vde; everything else is private to the libraries.
@@ -8,7 +9,8 @@ file(GLOB VDE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/ode/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/analytic/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/ai/*.cpp)
 file(GLOB VDE_BENCH_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/compare/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/maneuvers/*.cpp

@@ -71,6 +71,19 @@ struct SweepArgs {
 };
 int sweep_command(const SweepArgs& args);
 
+struct RaceArgs {
+    std::string world;                // world file
+    std::string track;                // track file (closed), docs/ai.md
+    std::vector<std::string> vehicles; // the grid, pole first
+    int laps = 3;
+    double limit_fraction = 0.8;      // share of the friction limit the drivers use, dimensionless
+    double skill = 0.7;               // 0..1, dimensionless
+    double aggression = 0.5;          // 0..1, dimensionless
+    double max_time_s = 0.0;          // 0: from the track length and laps, s
+    bool json = false;
+};
+int race_command(const RaceArgs& args);
+
 // "vde: error: <message>" on stderr.
 void print_error(const std::string& message);
 

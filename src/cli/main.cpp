@@ -91,6 +91,21 @@ int run_tool(int argc, char** argv) {
     sweep_cmd->add_flag("--fresh", sweep.fresh, "Run every point again instead of resuming from the journal");
     sweep_cmd->add_flag("--quiet,-q", sweep.quiet, "No progress on stderr");
 
+    RaceArgs race;
+    CLI::App* race_cmd = app.add_subcommand("race", "A headless race of AI drivers on a closed track (docs/ai.md)");
+    race_cmd->add_option("--world", race.world, "World file (worlds/*.toml)")->required();
+    race_cmd->add_option("--track", race.track, "Track file with a closed centre line (worlds/tracks/*.toml)")->required();
+    race_cmd->add_option("--vehicles", race.vehicles, "Vehicle files, comma-separated, pole first")->required()->delimiter(',');
+    race_cmd->add_option("--laps", race.laps, "Laps to race")->check(CLI::Range(1, 100))->capture_default_str();
+    race_cmd->add_option("--limit-fraction", race.limit_fraction, "Share of the grip limit the drivers use")
+        ->check(CLI::Range(0.05, 1.0))
+        ->capture_default_str();
+    race_cmd->add_option("--skill", race.skill, "Drivers' skill, 0..1")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+    race_cmd->add_option("--aggression", race.aggression, "Drivers' aggression, 0..1")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+    race_cmd->add_option("--max-time-s", race.max_time_s, "Stop the race here, s (default: from the laps and the track)")
+        ->check(CLI::Range(1.0, 1e6));
+    race_cmd->add_flag("--json", race.json, "Print the result as one JSON object");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -107,6 +122,7 @@ int run_tool(int argc, char** argv) {
         if (maneuver_cmd->parsed()) return maneuver_command(maneuver);
         if (validate_cmd->parsed()) return validate_command(validate);
         if (sweep_cmd->parsed()) return sweep_command(sweep);
+        if (race_cmd->parsed()) return race_command(race);
         if (compare_cmd->parsed()) {
             std::string line = "vde";
             for (int i = 1; i < argc; ++i) {
