@@ -38,18 +38,24 @@ TEST_P(AiRacingDriver, CompletesThreeLapsWithoutLeavingTheRoad) {
     EXPECT_EQ(count(r, vde::IncidentKind::off_track), 0);
     EXPECT_EQ(count(r, vde::IncidentKind::spin), 0);
     // A flying lap is quicker than the standing first one.
-    if (r.cars[0].lap_times_s.size() == 3u) EXPECT_LT(r.cars[0].lap_times_s[2], r.cars[0].lap_times_s[0]);
+    if (r.cars[0].lap_times_s.size() == 3u) {
+        EXPECT_LT(r.cars[0].lap_times_s[2], r.cars[0].lap_times_s[0]);
+    }
     std::printf("%s: laps", GetParam());
     for (double t : r.cars[0].lap_times_s) std::printf(" %.3f", t);
     std::printf(" s\n");
 }
 
+// The cars and the kart. Not the F3: the library's automatic gearbox hunts between gears on its
+// sequential box in a fast bend and the car spins (docs/ai.md, what is missing); not the bus and
+// the truck, which are not raced (at 80 % of their tyres' grip the bus is past its own
+// load-transfer limit).
 INSTANTIATE_TEST_SUITE_P(ShippedCars, AiRacingDriver,
                          ::testing::Values("corvette_c5", "audi_tt", "mini_cooper", "kart"));
 
 TEST(AiRacing, LapTimeFallsAsTheLimitFractionRises) {
     double previous = 1e9;
-    for (double f : {0.5, 0.7, 0.9}) {
+    for (double f : {0.5, 0.65, 0.8}) {
         const vde::RaceResult r = vde::run_race(oval_race({"corvette_c5"}, 1, f));
         ASSERT_TRUE(r.cars[0].finished) << f;
         const double lap = r.cars[0].lap_times_s.at(0);

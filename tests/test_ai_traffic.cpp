@@ -16,7 +16,7 @@ TEST(AiTraffic, QueueOfTenSettlesAtTheEquilibriumGapAndStopsBehindAStoppedCar) {
     const vde::VehicleSettings car = vde::test::shipped_vehicle("mini_cooper");
     const vde::DrivePath lane({{-600.0, 0.0}, {1400.0, 0.0}}, 3.5, false);
     const double leader_v0 = 14.0;      // the first car's own desired speed, m/s
-    const double stopped_x = 700.0;     // the stopped car's CG, m
+    const double stopped_x = 480.0;     // the stopped car's CG, m
     const int cars = 10;
 
     vde::Simulation sim(world);
@@ -45,7 +45,8 @@ TEST(AiTraffic, QueueOfTenSettlesAtTheEquilibriumGapAndStopsBehindAStoppedCar) {
     bool measured_cruise = false;
     int contacts = 0;
     double min_gap = 1e9;
-    while (sim.time() < 75.0) {
+    double still_since = -1.0; // when the whole queue last came to rest, s
+    while (sim.time() < 60.0) {
         for (int i = 0; i <= cars; ++i) {
             states[i] = sim.state(ids[i]);
             all[i] = {{states[i].position.x, states[i].position.y}, states[i].forward_speed_m_s, 0.0, rear, 0.5 * car.body.width_m};
@@ -70,7 +71,14 @@ TEST(AiTraffic, QueueOfTenSettlesAtTheEquilibriumGapAndStopsBehindAStoppedCar) {
         }
         sim.step();
         for (const vde::CollisionEvent& e : sim.collision_events()) contacts += e.other == vde::ContactOther::vehicle ? 1 : 0;
-        for (int i = 1; i <= cars; ++i) min_gap = std::min(min_gap, states[i - 1].position.x - rear - (states[i].position.x + front));
+        bool still = true;
+        for (int i = 1; i <= cars; ++i) {
+            min_gap = std::min(min_gap, states[i - 1].position.x - rear - (states[i].position.x + front));
+            still = still && std::abs(states[i].forward_speed_m_s) < 0.01;
+        }
+        if (!still) still_since = -1.0;
+        else if (still_since < 0.0) still_since = sim.time();
+        else if (sim.time() - still_since > 2.0) break;
     }
     ASSERT_TRUE(measured_cruise);
     EXPECT_LT(worst_cruise_error, 0.05);
