@@ -59,7 +59,7 @@ TEST(AiRacing, LapTimeFallsAsTheLimitFractionRises) {
         const vde::RaceResult r = vde::run_race(oval_race({"corvette_c5"}, 1, f));
         ASSERT_TRUE(r.cars[0].finished) << f;
         const double lap = r.cars[0].lap_times_s.at(0);
-        std::printf("limit fraction %.1f: lap %.3f s\n", f, lap);
+        std::printf("limit fraction %.2f: lap %.3f s\n", f, lap);
         EXPECT_LT(lap, previous) << f;
         previous = lap;
     }

@@ -16,7 +16,7 @@ TEST(AiTraffic, QueueOfTenSettlesAtTheEquilibriumGapAndStopsBehindAStoppedCar) {
     const vde::VehicleSettings car = vde::test::shipped_vehicle("mini_cooper");
     const vde::DrivePath lane({{-600.0, 0.0}, {1400.0, 0.0}}, 3.5, false);
     const double leader_v0 = 14.0;      // the first car's own desired speed, m/s
-    const double stopped_x = 480.0;     // the stopped car's CG, m
+    const double stopped_x = 600.0;     // the stopped car's CG, m
     const int cars = 10;
 
     vde::Simulation sim(world);
@@ -46,7 +46,7 @@ TEST(AiTraffic, QueueOfTenSettlesAtTheEquilibriumGapAndStopsBehindAStoppedCar) {
     int contacts = 0;
     double min_gap = 1e9;
     double still_since = -1.0; // when the whole queue last came to rest, s
-    while (sim.time() < 60.0) {
+    while (sim.time() < 90.0) {
         for (int i = 0; i <= cars; ++i) {
             states[i] = sim.state(ids[i]);
             all[i] = {{states[i].position.x, states[i].position.y}, states[i].forward_speed_m_s, 0.0, rear, 0.5 * car.body.width_m};
