@@ -3,6 +3,8 @@
 // within 5 % of sqrt(f mu g R), with mu and R read from the files here.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <ostream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -20,6 +22,9 @@ struct Case {
     // so 40 % of the tyre is 50-63 % of what they can do, the margin 60 % leaves the cars.
     double fraction;
 };
+
+// ctest lists the case by its vehicle, not its bytes.
+[[maybe_unused]] void PrintTo(const Case& c, std::ostream* os) { *os << c.vehicle << " at " << c.fraction; }
 
 class AiPathFollower : public ::testing::TestWithParam<Case> {};
 

@@ -1,6 +1,7 @@
 // The racing driver and vde::run_race on the shipped oval: three clean laps per car, lap times
 // that fall as the drivers use more of the grip, and a race that is bit-identical run twice.
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -46,12 +47,10 @@ TEST_P(AiRacingDriver, CompletesThreeLapsWithoutLeavingTheRoad) {
     std::printf(" s\n");
 }
 
-// The cars and the kart. Not the F3: the library's automatic gearbox hunts between gears on its
-// sequential box in a fast bend and the car spins (docs/ai.md, what is missing); not the bus and
-// the truck, which are not raced (at 80 % of their tyres' grip the bus is past its own
-// load-transfer limit).
+// The cars, the kart and the F3. Not the bus and the truck, which are not raced: at 80 % of their
+// tyres' grip the bus is past its own load-transfer limit (docs/ai.md).
 INSTANTIATE_TEST_SUITE_P(ShippedCars, AiRacingDriver,
-                         ::testing::Values("corvette_c5", "audi_tt", "mini_cooper", "kart"));
+                         ::testing::Values("corvette_c5", "audi_tt", "mini_cooper", "kart", "dallara_f3"));
 
 TEST(AiRacing, LapTimeFallsAsTheLimitFractionRises) {
     double previous = 1e9;

@@ -12,11 +12,13 @@ PathFollower::PathFollower(DrivePath path, const VehicleSettings& vehicle, const
                            PathFollowerSettings settings)
     : path_(std::move(path)), limits_(vehicle_limits(vehicle, world)), settings_(settings),
       profile_(path_, limits_, settings_.speed), steering_(settings_.steering), pedals_(settings_.pedals),
+      gears_(vehicle, settings_.gears),
       cap_m_s_(std::numeric_limits<double>::infinity()) {}
 
 void PathFollower::reset() {
     steering_.reset();
     pedals_.reset();
+    gears_.reset();
     located_ = false;
 }
 
@@ -44,6 +46,10 @@ DriverInputs PathFollower::drive(const VehicleState& state, double dt_s) {
     const double planned_decel = v_here > v_next ? (v_here * v_here - v_next * v_next) / (2.0 * preview) : 0.0;
     DriverInputs in = pedals_.pedals(target_m_s_, v, target_m_s_ < v_here ? 0.0 : planned_decel, dt_s);
     pedals_.limit_traction(in, state, limits_, dt_s);
+    if (settings_.own_gear_choice) {
+        in.automatic = false;
+        in.gear = gears_.choose(state, dt_s);
+    }
     in.steering = steer;
     return in;
 }

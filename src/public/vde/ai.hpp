@@ -193,6 +193,29 @@ private:
     double traction_ = 1.0; // share of the asked throttle the wheels' grip allows now, dimensionless
 };
 
+// The AI's own shifting (src/ai/gear_choice.cpp), from the vehicle's gear ratios and redline.
+struct GearChoiceSettings {
+    double upshift_redline_fraction = 0.95;          // up above this share of the redline, dimensionless
+    double downshift_below_redline_fraction = 0.5;   // down only below this share, dimensionless
+    double downshift_lands_below_redline_fraction = 0.8; // and only if the lower gear lands below this share, dimensionless
+    double hold_s = 0.5;                             // no second shift within this, s
+    double first_gear_below_m_s = 2.0;               // first gear at walking pace, m/s
+};
+
+class GearChoice {
+public:
+    explicit GearChoice(const VehicleSettings& vehicle, GearChoiceSettings settings = {});
+    int choose(const VehicleState& state, double dt_s); // the forward gear to ask for
+    void reset() { gear_ = 0; }
+
+private:
+    std::vector<double> ratios_;
+    double redline_rpm_;
+    GearChoiceSettings settings_;
+    int gear_ = 0;
+    double since_shift_s_ = 1e9; // s
+};
+
 // ---------------------------------------------------------------------------------------------
 // The path follower (src/ai/path_follower.cpp)
 
@@ -200,6 +223,9 @@ struct PathFollowerSettings {
     SpeedProfileSettings speed;
     PurePursuitSettings steering;
     SpeedControlSettings pedals;
+    GearChoiceSettings gears;
+    // true: the AI shifts by the revs itself (GearChoice); false: the library's automatic box
+    bool own_gear_choice = true;
     double speed_preview_s = 0.4; // the speed plan is read this far ahead of the car, s
 };
 
@@ -226,6 +252,7 @@ private:
     SpeedProfile profile_;
     PurePursuit steering_;
     SpeedControl pedals_;
+    GearChoice gears_;
     PathLocation location_;
     bool located_ = false;
     double target_m_s_ = 0.0;
