@@ -173,8 +173,9 @@ struct SpeedControlSettings {
     double traction_recovery_per_s = 1.0; // the throttle's share comes back at this rate once the wheels grip, 1/s
 };
 
-// Pedals for a target speed (and an optional planned deceleration); the gearbox shifts itself
-// (DriverInputs::automatic).
+// Pedals for a target speed (and an optional planned deceleration), in drive with the library's
+// automatic box (DriverInputs::automatic); PathFollower replaces the gear with GearChoice's
+// unless PathFollowerSettings::own_gear_choice is false.
 class SpeedControl {
 public:
     explicit SpeedControl(SpeedControlSettings settings = {}) : settings_(settings) {}
