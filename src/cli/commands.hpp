@@ -75,6 +75,7 @@ int sweep_command(const SweepArgs& args);
 struct RaceArgs {
     std::string world;                // world file
     std::string track;                // track file (closed), docs/ai.md
+    std::string road;                 // or a closed [[roads]] entry of the world, by name
     std::vector<std::string> vehicles; // the grid, pole first
     int laps = 3;
     double limit_fraction = 0.8;      // share of the friction limit the drivers use, dimensionless

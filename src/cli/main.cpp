@@ -97,7 +97,11 @@ int run_tool(int argc, char** argv) {
     RaceArgs race;
     CLI::App* race_cmd = app.add_subcommand("race", "A headless race of AI drivers on a closed track (docs/ai.md)");
     race_cmd->add_option("--world", race.world, "World file (worlds/*.toml)")->required();
-    race_cmd->add_option("--track", race.track, "Track file with a closed centre line (worlds/tracks/*.toml)")->required();
+    CLI::Option* track_opt =
+        race_cmd->add_option("--track", race.track, "Track file with a closed centre line (worlds/tracks/*.toml)");
+    CLI::Option* road_opt = race_cmd->add_option("--road", race.road, "Or a closed road of the world, by its name");
+    track_opt->excludes(road_opt);
+    race_cmd->require_option(1, 0);
     race_cmd->add_option("--vehicles", race.vehicles, "Vehicle files, comma-separated, pole first")->required()->delimiter(',');
     race_cmd->add_option("--laps", race.laps, "Laps to race")->check(CLI::Range(1, 100))->capture_default_str();
     race_cmd->add_option("--limit-fraction", race.limit_fraction, "Share of the grip limit the drivers use")

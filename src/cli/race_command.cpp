@@ -33,7 +33,7 @@ std::string fixed(double v, int decimals) {
 }
 
 void print_text(std::ostream& o, const RaceArgs& args, const RaceResult& r) {
-    o << "track     " << args.track << " (" << fixed(r.track_length_m, 1) << " m)\n";
+    o << "track     " << (args.track.empty() ? "road \"" + args.road + "\"" : args.track) << " (" << fixed(r.track_length_m, 1) << " m)\n";
     o << "world     " << args.world << '\n';
     o << "laps      " << r.laps << '\n';
     o << "duration  " << fixed(r.duration_s, 3) << " s\n";
@@ -108,9 +108,19 @@ void print_json(std::ostream& o, const RaceArgs& args, const RaceResult& r) {
 int race_command(const RaceArgs& args) {
     RaceSettings s;
     s.world = load_world(args.world);
-    s.track = load_track(args.track);
+    if (args.track.empty() == args.road.empty()) {
+        print_error("vde race: give the track as --track FILE or --road NAME (one of them)");
+        return exit_bad_input;
+    }
+    const std::string where = args.track.empty() ? args.world + ": road \"" + args.road + "\"" : args.track;
+    try {
+        s.track = args.track.empty() ? road_path(s.world, args.road) : load_track(args.track);
+    } catch (const std::invalid_argument& e) {
+        print_error(where + ": " + e.what());
+        return exit_bad_input;
+    }
     if (!s.track.closed()) {
-        print_error(args.track + ": a race needs a closed track (closed = true)");
+        print_error(where + ": a race needs a closed track (closed = true)");
         return exit_bad_input;
     }
     for (const std::string& v : args.vehicles) s.vehicles.push_back(load_vehicle(v));

@@ -12,6 +12,7 @@
 #include "core/object_scatter.hpp"
 #include "core/road_network.hpp"
 #include "io/world_ranges.hpp"
+#include "io/world_surfaces.hpp"
 
 namespace vde::io {
 
@@ -105,6 +106,12 @@ WorldObject read_shape(TableReader& t, const std::string& world_path, const Worl
         }
     }
     o.material = material_index(t, w.materials);
+    // A ramp's top is ground for the tyres: it may name the surface type they find on it.
+    if (t.has("surface")) {
+        if (o.shape != ObjectShape::ramp)
+            t.fail("surface", "only a ramp has a surface for the tyres (others are bodywork contacts)");
+        o.surface = surface_index(t, "surface", w);
+    }
     if (t.has("mass_kg")) {
         if (!info.can_move)
             t.fail("mass_kg", "a " + shape + " is always static: only box, cylinder, sphere and cone props can move");

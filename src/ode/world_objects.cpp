@@ -89,11 +89,19 @@ void WorldObjects::build(const WorldSettings& world, const Terrain& terrain) {
         // A prop's geoms sit in its centre-of-mass frame; a static object's in its own frame.
         const Vec3 shift = prop ? -1.0 * mp.centre_m : Vec3{};
         b->com_m = mp.centre_m;
-        auto convex = [&](const core::ConvexHull& h) {
+        // ODE wants a convex geom's origin inside the hull (every plane's offset positive): a
+        // static hull sits about its vertices' mean, which `inside` returns for placing it; a
+        // prop's about its centre of mass.
+        auto convex = [&](const core::ConvexHull& h, Vec3* inside) {
+            Vec3 mean;
+            for (const Vec3& p : h.points) mean = mean + p;
+            mean = (1.0 / static_cast<double>(h.points.size())) * mean;
+            const Vec3 off = prop ? shift : -1.0 * mean;
+            if (inside) *inside = mean;
             const auto faces = outward_faces(h);
-            for (const Vec3& p : h.points) b->points.insert(b->points.end(), {p.x + shift.x, p.y + shift.y, p.z + shift.z});
+            for (const Vec3& p : h.points) b->points.insert(b->points.end(), {p.x + off.x, p.y + off.y, p.z + off.z});
             for (const auto& f : faces) {
-                const Vec3 a = h.points[f[0]] + shift, c1 = h.points[f[1]] + shift, c2 = h.points[f[2]] + shift;
+                const Vec3 a = h.points[f[0]] + off, c1 = h.points[f[1]] + off, c2 = h.points[f[2]] + off;
                 const Vec3 n = normalised(cross(c1 - a, c2 - a));
                 b->planes.insert(b->planes.end(), {n.x, n.y, n.z, dot(n, a)});
                 b->polygons.push_back(static_cast<unsigned>(f.size()));
@@ -121,16 +129,22 @@ void WorldObjects::build(const WorldSettings& world, const Terrain& terrain) {
         case ObjectShape::cylinder: centred(dCreateCylinder(space, o.radius_m, o.height_m), {0, 0, 0.5 * o.height_m}); break;
         case ObjectShape::sphere: centred(dCreateSphere(space, o.radius_m), {0, 0, o.radius_m}); break;
         case ObjectShape::cone: {
-            dGeomID g = convex(core::cone_hull(o));
+            Vec3 c;
+            dGeomID g = convex(core::cone_hull(o), &c);
             if (prop) b->geoms.push_back(g);
-            else at(g, {});
+            else at(g, c);
             break;
         }
         case ObjectShape::tree:
             at(dCreateCylinder(space, o.radius_m, o.height_m), {0, 0, 0.5 * o.height_m});
             at(dCreateSphere(space, o.crown_radius_m), {0, 0, o.height_m});
             break;
-        case ObjectShape::rock: at(convex(core::rock_hull(o)), {}); break;
+        case ObjectShape::rock: {
+            Vec3 c;
+            dGeomID g = convex(core::rock_hull(o), &c);
+            at(g, c);
+            break;
+        }
         case ObjectShape::ramp: {
             const core::ConvexHull h = core::ramp_hull(o);
             for (const Vec3& p : h.points) b->vertices.insert(b->vertices.end(), {p.x, p.y, p.z});

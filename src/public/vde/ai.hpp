@@ -40,6 +40,11 @@ struct PathLocation {
 // A centre line through points (x, y) with a width: a world road, a racing line, a scenario's
 // waypoints. The points are joined by a Catmull-Rom spline (through every point) and resampled
 // every `spacing_m` of arc length; a closed path joins its last point to its first.
+class DrivePath;
+// A world road's centre line as a path (the spline the terrain was pressed along, sampled every
+// 2 m) and its paved width. std::invalid_argument if the world has no road of that name.
+DrivePath road_path(const WorldSettings& world, const std::string& road_name);
+
 class DrivePath {
 public:
     DrivePath() = default;
