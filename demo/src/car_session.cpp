@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "object_batches.hpp"
 #include "vde/files.hpp"
 #include "vde/telemetry.hpp"
 
@@ -57,6 +58,11 @@ void CarSession::replace_vehicle(const vde::VehicleSettings& car, bool keep_spee
     car_ = car;
     time_offset_s_ = current_.state.time_s;
     build(pose, speed);
+}
+
+vde::ObjectState CarSession::object_state(int id) const {
+    const vde::WorldObject& o = world_.objects.at(static_cast<std::size_t>(id));
+    return placed_state(o, sim_->terrain_height(o.x_m, o.y_m));
 }
 
 void CarSession::restart() {

@@ -5,12 +5,19 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "car_pose.hpp"
 #include "vde/simulation.hpp"
 #include "vde/world_settings.hpp"
 
 namespace drive {
+
+// A collision reported by one physics step, with the simulated time at the end of that step.
+struct TimedCollision {
+    double time_s = 0.0; // s
+    vde::CollisionEvent event;
+};
 
 class CarSession {
 public:
@@ -19,6 +26,9 @@ public:
 
     // One fixed physics step with these inputs.
     void step(const vde::DriverInputs& inputs);
+    // Forgets the collisions of the last frame: the steps after this one collect a frame's worth.
+    void begin_frame() { frame_collisions_.clear(); }
+    const std::vector<TimedCollision>& frame_collisions() const { return frame_collisions_; }
     const CarSnapshot& previous() const { return previous_; }
     const CarSnapshot& current() const { return current_; }
     CarSnapshot interpolated(double alpha) const { return interpolate(previous_, current_, alpha); }
@@ -38,6 +48,11 @@ public:
     double time_s() const { return sim_->time(); }
     double terrain_height(double x, double y) const { return sim_->terrain_height(x, y); }
 
+    // The world's objects (ids index world().objects): where each is now. A rebuild (reset,
+    // new settings) puts the props back where the world file placed them.
+    int object_count() const { return static_cast<int>(world_.objects.size()); }
+    vde::ObjectState object_state(int object_id) const;
+
 private:
     void build(const vde::Pose& pose, double speed_m_s);
     vde::Pose present_pose() const;
@@ -50,6 +65,7 @@ private:
     vde::VehicleId id_ = 0;
     double time_offset_s_ = 0.0; // simulated time before the latest rebuild
     CarSnapshot previous_, current_;
+    std::vector<TimedCollision> frame_collisions_;
 };
 
 } // namespace drive

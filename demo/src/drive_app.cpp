@@ -17,6 +17,8 @@
 #include "key_help_overlay.hpp"
 #include "line_renderer.hpp"
 #include "mesh_renderer.hpp"
+#include "object_batches.hpp"
+#include "object_renderer.hpp"
 #include "render_target.hpp"
 #include "screenshot.hpp"
 #include "shadow.hpp"
@@ -49,6 +51,14 @@ DriveApp::DriveApp(const Options& o, vde::WorldSettings world, vde::VehicleSetti
     const vde::Pose start{{o.start_x_m, o.start_y_m, 0.0}, o.start_yaw_deg * std::numbers::pi / 180.0};
     session_ = std::make_unique<CarSession>(std::move(world), std::move(car), start);
     shown_ = session_->current();
+    {
+        const CarSession& session = *session_;
+        ObjectBatches batches =
+            build_object_batches(session.world(), [&session](int id) { return session.object_state(id); });
+        for (const std::string& w : batches.warnings) std::cerr << "vde-drive: warning: " << w << "\n";
+        object_warnings_ = std::move(batches.warnings);
+        objects_ = std::make_unique<ObjectRenderer>(batches);
+    }
     if (o.autopilot) autopilot_.emplace(default_course(), session_->vehicle());
 
     cameras_.set_mode(o.camera);
@@ -73,6 +83,7 @@ DriveApp::~DriveApp() {
     devices_.reset(); // force feedback off before anything else goes
     // GL objects go before the context they live in.
     car_gfx_.reset();
+    objects_.reset();
     shadow_.reset();
     lines_.reset();
     mesh_renderer_.reset();
@@ -201,6 +212,7 @@ void DriveApp::advance(double frame_s) {
         merge_inputs(ramps_, dev, inputs_);
     }
     last_steps_ = fixed_.advance(paused_ ? 0.0 : frame_s);
+    session_->begin_frame();
     for (int i = 0; i < last_steps_; ++i) {
         if (autopilot_) {
             const vde::DriverInputs a = autopilot_->drive(session_->current().state, fixed_.step());
@@ -271,6 +283,11 @@ void DriveApp::render_frame(RenderTarget& target) {
     sky_->draw(vp, view_.eye, light_);
     if (wireframe_) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     terrain_->draw(vp, view_.eye, light_);
+    if (!objects_->empty()) {
+        mesh_renderer_->begin(vp, view_.eye, light_);
+        objects_->draw(*mesh_renderer_, vp, view_.eye, [this](int id) { return session_->object_state(id); });
+        mesh_renderer_->end();
+    }
     if (!options_.hide_car) {
         if (!wireframe_)
             shadow_->draw(vp, car, pose, light_, [this](double x, double y) { return session_->terrain_height(x, y); });

@@ -30,6 +30,7 @@ class CarRenderable;
 class ImGuiLayer;
 class LineRenderer;
 class MeshRenderer;
+class ObjectRenderer;
 class RenderTarget;
 class Sky;
 class TerrainRenderer;
@@ -64,6 +65,9 @@ public:
     bool quit_requested() const { return quit_; }
     const std::string& message() const { return message_; }
     Window& window() { return *window_; }
+    const M4& view_proj() const { return last_view_proj_; } // of the last drawn frame
+    const ObjectRenderer& objects() const { return *objects_; }
+    const std::vector<std::string>& object_warnings() const { return object_warnings_; }
 
 private:
     void on_action(Action a);
@@ -82,6 +86,8 @@ private:
     std::unique_ptr<LineRenderer> lines_;
     std::unique_ptr<CarRenderable> car_gfx_;
     std::unique_ptr<BlobShadow> shadow_;
+    std::unique_ptr<ObjectRenderer> objects_;
+    std::vector<std::string> object_warnings_; // mesh objects that cannot be drawn
     std::unique_ptr<CarSession> session_;
     vde::VehicleSettings file_settings_; // what the vehicle file says, for the tuning panel's Revert
     std::string vehicle_file_;

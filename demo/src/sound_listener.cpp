@@ -60,6 +60,8 @@ void SoundListener::update(const vde::VehicleState& state, const vde::DriverInpu
     l.forward = forward_of(state.orientation);
     device_.set_listener(l);
     car_->update(state, inputs);
+    for (const TimedCollision& c : app_->session().frame_collisions())
+        if (const auto impact = impact_trigger_.consider(c.event, c.time_s)) impacts_.play(*impact);
 }
 
 } // namespace drive

@@ -1,5 +1,6 @@
 // vde-drive's sound (issue 6): the driven car's engine, tyres, brakes and horn through
-// demo/audio's VehicleAudio, fed every frame as a FrameListener. Its keys are read straight from
+// demo/audio's VehicleAudio, fed every frame as a FrameListener, and the impacts of the frame's
+// collisions (issue 11) where they happened. Its keys are read straight from
 // SDL's keyboard state, so the demo's key handling needs nothing for them:
 //   H horn (while held), M mute on/off, + / - volume up / down (3 dB a press).
 // Without an audio device it says so once on stderr and the demo runs on silently.
@@ -8,6 +9,8 @@
 #include <memory>
 
 #include "audio/audio_device.hpp"
+#include "audio/impact_sound.hpp"
+#include "audio/impact_trigger.hpp"
 #include "audio/vehicle_audio.hpp"
 #include "frame_listener.hpp"
 #include "vde/vehicle_settings.hpp"
@@ -34,6 +37,8 @@ private:
     vde::audio::AudioDevice device_;
     vde::VehicleSettings settings_; // a copy: VehicleAudio keeps a reference to its settings
     std::unique_ptr<vde::audio::VehicleAudio> car_;
+    vde::audio::ImpactTrigger impact_trigger_;
+    vde::audio::ImpactSounds impacts_{device_};
     bool mute_held_ = false, up_held_ = false, down_held_ = false; // for press edges
 };
 

@@ -1,10 +1,13 @@
 #include "support/xvfb.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <fcntl.h>
 #include <poll.h>
+#include <sys/prctl.h>
 #include <stdexcept>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,13 +19,28 @@ Xvfb::Xvfb() {
     // accepts connections, so parallel tests never race for :99.
     int fds[2];
     if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
+    const pid_t parent = getpid();
     pid_ = fork();
     if (pid_ < 0) throw std::runtime_error("fork failed");
     if (pid_ == 0) {
-        close(fds[0]);
-        const std::string fd = std::to_string(fds[1]);
-        // Keep the test's output readable: Xvfb's own chatter goes nowhere.
-        if (FILE* null = std::freopen("/dev/null", "w", stderr)) (void)null;
+        // If the test process dies without running the destructor (a crash, an abort), the
+        // server must go with it: the kernel sends it SIGKILL when its parent exits. Checked
+        // again after setting it, in case the parent died first.
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (getppid() != parent) _exit(1);
+        // Nothing of the test's but the display pipe: an Xvfb that outlived a crashed test
+        // still holding ctest's output pipe once hung ctest for its whole 300 s timeout. Its
+        // own chatter goes nowhere, which keeps the test's output readable too.
+        const int null = open("/dev/null", O_RDWR);
+        if (null >= 0) {
+            dup2(null, STDIN_FILENO);
+            dup2(null, STDOUT_FILENO);
+            dup2(null, STDERR_FILENO);
+        }
+        const int keep = fds[1];
+        for (int fd = 3, last = static_cast<int>(sysconf(_SC_OPEN_MAX)); fd < std::min(last, 4096); ++fd)
+            if (fd != keep) close(fd);
+        const std::string fd = std::to_string(keep);
         execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1280x800x24", "-nolisten", "tcp",
                "-noreset", static_cast<char*>(nullptr));
         _exit(127);

@@ -1,6 +1,8 @@
 // A private X server for one test process: Xvfb on a free display number, with Mesa's software
 // renderer forced, so window tests neither need nor disturb a desktop and render the same
-// everywhere. DISPLAY points at it while the object lives.
+// everywhere. DISPLAY points at it while the object lives. The server shares none of the
+// test's file descriptors (so a crashed test cannot leave it holding ctest's pipe) and is
+// killed by the kernel when the test process dies.
 #pragma once
 
 #include <string>
