@@ -36,7 +36,7 @@ ObjectBatches build_object_batches(const vde::WorldSettings& world, const Object
     for (std::size_t i = 0; i < world.objects.size(); ++i) {
         const vde::WorldObject& o = world.objects[i];
         const int id = static_cast<int>(i);
-        MeshData local;
+        MeshData local, coarse;
         if (o.shape == vde::ObjectShape::mesh) {
             try {
                 local = object_file_mesh(o.mesh, o.mesh_scale, files);
@@ -45,8 +45,11 @@ ObjectBatches build_object_batches(const vde::WorldSettings& world, const Object
                                        " is not drawn: " + e.what());
                 continue;
             }
+            coarse = local; // a user's model has one level of detail
         } else {
-            local = object_mesh(o, object_colours(o, world.materials));
+            const ObjectColours colours = object_colours(o, world.materials);
+            local = object_mesh(o, colours);
+            if (o.mass_kg <= 0.0) coarse = object_mesh(o, colours, Detail::coarse);
         }
         if (o.mass_kg > 0.0) {
             float r = 0;
@@ -60,9 +63,13 @@ ObjectBatches build_object_batches(const vde::WorldSettings& world, const Object
         auto [at, fresh] = chunk_of.emplace(cell, out.chunks.size());
         if (fresh) out.chunks.emplace_back();
         append_transformed(out.chunks[at->second].mesh, local, object_transform(s));
+        append_transformed(out.chunks[at->second].coarse, coarse, object_transform(s));
         out.static_triangles += local.indices.size() / 3;
     }
-    for (StaticChunk& c : out.chunks) c.mesh.compute_bounds();
+    for (StaticChunk& c : out.chunks) {
+        c.mesh.compute_bounds();
+        c.coarse.compute_bounds();
+    }
     return out;
 }
 

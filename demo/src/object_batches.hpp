@@ -15,7 +15,8 @@
 namespace drive {
 
 struct StaticChunk {
-    MeshData mesh; // world frame, m; its min/max are the chunk's bounds
+    MeshData mesh;   // world frame, m; its min/max are the chunk's bounds
+    MeshData coarse; // the same objects at Detail::coarse, for far away
 };
 
 struct PropMesh {

@@ -161,35 +161,41 @@ MeshData cone_object_mesh(double radius, double height, V3 colour, V3 band_colou
 
 double crown_centre_z(double trunk_height_m, double /*crown_radius_m*/) { return trunk_height_m; }
 
-MeshData tree_mesh(double trunk_radius, double trunk_height, double crown_radius, bool conifer, V3 bark, V3 leaves) {
+MeshData tree_mesh(double trunk_radius, double trunk_height, double crown_radius, bool conifer, V3 bark, V3 leaves,
+                   Detail detail) {
     MeshData m;
+    const bool fine = detail == Detail::fine;
     const float r = float(trunk_radius), h = float(trunk_height), c = float(crown_radius);
-    add_frustum(m, r, 0.7f * r, 0, h, trunk_segments, bark, false, false);
+    add_frustum(m, r, 0.7f * r, 0, h, fine ? trunk_segments : 4, bark, false, false);
     const float zc = float(crown_centre_z(trunk_height, crown_radius));
     if (conifer) {
-        add_frustum(m, c, 0, zc - 0.8f * c, zc + 0.45f * c, 10, leaves, true, false);
-        add_frustum(m, 0.72f * c, 0, zc - 0.1f * c, zc + c, 10, leaves, true, false);
+        const int sides = fine ? 10 : 6;
+        add_frustum(m, c, 0, zc - 0.8f * c, zc + 0.45f * c, sides, leaves, true, false);
+        add_frustum(m, 0.72f * c, 0, zc - 0.1f * c, zc + c, sides, leaves, true, false);
     } else {
-        add_icosphere(m, c, {0, 0, zc}, crown_subdivisions, leaves);
+        add_icosphere(m, c, {0, 0, zc}, fine ? crown_subdivisions : 0, leaves);
     }
     m.compute_bounds();
     return m;
 }
 
-MeshData object_mesh(const vde::WorldObject& o, const ObjectColours& c) {
+MeshData object_mesh(const vde::WorldObject& o, const ObjectColours& c, Detail detail) {
     using vde::ObjectShape;
+    const bool fine = detail == Detail::fine;
     MeshData m;
     switch (o.shape) {
     case ObjectShape::box: return box_object_mesh(o.size_x_m, o.size_y_m, o.size_z_m, c.main, c.accent);
     case ObjectShape::rock: return rock_mesh(o.size_x_m, o.size_y_m, o.size_z_m, c.main);
     case ObjectShape::ramp: return ramp_mesh(o.size_x_m, o.size_y_m, o.size_z_m, c.main, c.accent);
     case ObjectShape::cone: return cone_object_mesh(o.radius_m, o.height_m, c.main, c.accent);
-    case ObjectShape::tree: return tree_mesh(o.radius_m, o.height_m, o.crown_radius_m, is_conifer(o), c.main, c.accent);
+    case ObjectShape::tree:
+        return tree_mesh(o.radius_m, o.height_m, o.crown_radius_m, is_conifer(o), c.main, c.accent, detail);
     case ObjectShape::cylinder:
-        add_frustum(m, float(o.radius_m), float(o.radius_m), 0, float(o.height_m), cylinder_segments, c.main, true, true);
+        add_frustum(m, float(o.radius_m), float(o.radius_m), 0, float(o.height_m), fine ? cylinder_segments : 8, c.main,
+                    true, true);
         break;
     case ObjectShape::sphere:
-        add_icosphere(m, float(o.radius_m), {0, 0, float(o.radius_m)}, sphere_subdivisions, c.main);
+        add_icosphere(m, float(o.radius_m), {0, 0, float(o.radius_m)}, fine ? sphere_subdivisions : 1, c.main);
         break;
     case ObjectShape::mesh: break; // from its file (object_renderer.cpp)
     }

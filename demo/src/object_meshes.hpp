@@ -17,6 +17,11 @@ inline constexpr int trunk_segments = 7;     // thin, seen from afar: few sides
 inline constexpr int crown_subdivisions = 1; // icosphere: 80 triangles
 inline constexpr int sphere_subdivisions = 2; // icosphere: 320 triangles
 
+// How finely a static object is built: near ones as above; far ones (a chunk beyond
+// ObjectRenderer::coarse_distance_m) with a quarter of the crown's triangles and fewer sides,
+// which at that distance cover the same pixels. Props and cones are always fine.
+enum class Detail { fine, coarse };
+
 // A frustum from radius r0 at z0 to r1 at z1 (r1 = 0: a cone) about the z axis, smooth sides;
 // caps where asked and the radius is not zero.
 void add_frustum(MeshData& m, float r0, float r1, float z0, float z1, int segments, V3 colour, bool bottom_cap,
@@ -38,11 +43,11 @@ MeshData cone_object_mesh(double radius_m, double height_m, V3 colour, V3 band_c
 // A brown trunk tapering to 70 % of its radius at height_m with a crown: a sphere centred at the
 // trunk's top (crown_centre_z), or, for a conifer, two stacked cones inside that sphere's span.
 MeshData tree_mesh(double trunk_radius_m, double trunk_height_m, double crown_radius_m, bool conifer, V3 bark,
-                   V3 leaves);
+                   V3 leaves, Detail detail = Detail::fine);
 double crown_centre_z(double trunk_height_m, double crown_radius_m);
 
 // Any built-in shape (not ObjectShape::mesh, which comes from a file), in its style's colours.
-MeshData object_mesh(const vde::WorldObject& object, const ObjectColours& colours);
+MeshData object_mesh(const vde::WorldObject& object, const ObjectColours& colours, Detail detail = Detail::fine);
 
 // Appends `from` moved by a rigid transform (rotation and translation): batches static objects.
 void append_transformed(MeshData& to, const MeshData& from, const M4& transform);

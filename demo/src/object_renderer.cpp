@@ -30,7 +30,8 @@ float distance_to_box(V3 p, V3 lo, V3 hi) {
 
 ObjectRenderer::ObjectRenderer(const ObjectBatches& b) {
     for (const StaticChunk& c : b.chunks)
-        chunks_.push_back({GpuMesh(c.mesh), c.mesh.min, c.mesh.max, c.mesh.indices.size() / 3});
+        chunks_.push_back({GpuMesh(c.mesh), GpuMesh(c.coarse), c.mesh.min, c.mesh.max, c.mesh.indices.size() / 3,
+                           c.coarse.indices.size() / 3});
     for (const PropMesh& p : b.props)
         props_.push_back({p.object_id, GpuMesh(p.mesh), p.bound_radius_m, p.mesh.indices.size() / 3});
 }
@@ -43,10 +44,13 @@ void ObjectRenderer::draw(MeshRenderer& r, const M4& vp, V3 eye, const ObjectPos
     // Matt surfaces: bark, leaves, stone and plaster have next to no highlight.
     constexpr float shininess = 12.0f, spec = 0.05f;
     for (const Chunk& c : chunks_) {
-        if (distance_to_box(eye, c.min, c.max) > draw_distance_m || !box_in_view(vp, c.min, c.max)) continue;
-        r.draw(c.mesh, identity, shininess, spec);
+        const float d = distance_to_box(eye, c.min, c.max);
+        if (d > draw_distance_m || !box_in_view(vp, c.min, c.max)) continue;
+        const bool coarse = d > coarse_distance_m;
+        r.draw(coarse ? c.coarse : c.mesh, identity, shininess, spec);
         ++stats_.chunks_drawn;
-        stats_.triangles_drawn += c.triangles;
+        stats_.chunks_coarse += coarse;
+        stats_.triangles_drawn += coarse ? c.coarse_triangles : c.triangles;
     }
     for (const Prop& p : props_) {
         const vde::ObjectState s = pose(p.object_id);

@@ -13,6 +13,7 @@ namespace drive {
 
 struct ObjectDrawStats {
     int chunks_drawn = 0, chunks_total = 0;
+    int chunks_coarse = 0; // of those drawn
     int props_drawn = 0, props_total = 0;
     std::size_t triangles_drawn = 0; // static and props, this frame
 };
@@ -25,6 +26,9 @@ public:
     // Beyond this, m, objects are not drawn: at the lighting's fog density they are then at most
     // a fifth of their own colour against the haze.
     float draw_distance_m = 800.0f;
+    // Chunks farther than this, m, are drawn coarse (object_meshes.hpp, Detail): at 120 m a
+    // 5 m crown is some 25 pixels across on a 720-line screen, where 20 faces look like 80.
+    float coarse_distance_m = 120.0f;
 
     // Within mesh_renderer.begin() ... end(). pose(id) is a prop's pose this frame.
     void draw(MeshRenderer& renderer, const M4& view_proj, V3 eye, const ObjectPose& pose);
@@ -34,9 +38,9 @@ public:
 
 private:
     struct Chunk {
-        GpuMesh mesh;
+        GpuMesh mesh, coarse;
         V3 min, max;
-        std::size_t triangles = 0;
+        std::size_t triangles = 0, coarse_triangles = 0;
     };
     struct Prop {
         int object_id = 0;

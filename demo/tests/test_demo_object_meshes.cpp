@@ -130,6 +130,13 @@ TEST(DemoObjectMeshes, TreesHaveATrunkAndACrownOfTheirSize) {
     EXPECT_NEAR(conifer.max.z, 6.5, 1e-5); // no taller than the round one: inside the same sphere
     EXPECT_NEAR(conifer.size().x, 5.0, 0.02);
     EXPECT_EQ(triangles(conifer), std::size_t(2 * trunk_segments + 2 * (10 + 10)));
+    // Far away: a quarter of the crown, inside the same sphere (the icosahedron's top vertices
+    // are 85 % of the way to its pole).
+    const MeshData far = tree_mesh(0.25, 4.0, 2.5, false, bark, leaves, Detail::coarse);
+    EXPECT_EQ(triangles(far), std::size_t(2 * 4 + 20));
+    EXPECT_LE(far.max.z, round.max.z + 1e-5);
+    EXPECT_GT(far.max.z, 4.0 + 0.85 * 2.5);
+    EXPECT_NEAR(far.min.z, 0.0, 1e-6);
 }
 
 TEST(DemoObjectMeshes, EveryShapeIsItsSizeStandingOnItsBase) {

@@ -82,7 +82,7 @@ std::vector<vde::WorldObject> one_of_each(const std::string& mesh_path) {
     ball.radius_m = 1.0;
     v.push_back(ball);
     vde::WorldObject ramp = make(S::ramp, -4.0, 40.0);
-    ramp.size_x_m = 4.0, ramp.size_y_m = 3.0, ramp.size_z_m = 0.8, ramp.yaw_rad = -1.5707963267948966;
+    ramp.size_x_m = 4.0, ramp.size_y_m = 3.0, ramp.size_z_m = 0.8, ramp.yaw_rad = 1.5707963267948966; // rising north, away
     v.push_back(ramp);
     vde::WorldObject statue = make(S::mesh, -15.0, 45.0);
     statue.mesh = mesh_path;
@@ -127,6 +127,8 @@ bool is_orange(Rgb c) { return c.r > 170 && c.g > 40 && c.g < 150 && c.b < 70; }
 bool is_leaf_green(Rgb c) { return c.g > c.r + 15 && c.g > c.b + 15; }
 bool is_bark(Rgb c) { return c.r > c.g + 8 && c.g > c.b + 5 && c.r < 160; }
 bool is_grey(Rgb c) { return std::abs(c.r - c.g) < 14 && std::abs(c.g - c.b) < 20 && c.r > 50; }
+bool is_asphalt(Rgb c) { return std::abs(c.r - c.g) < 12 && c.b >= c.g - 4 && c.b < c.g + 30 && c.r > 25 && c.r < 140; }
+bool is_yellow(Rgb c) { return c.r > 150 && c.g > 110 && c.b < 90 && c.r > c.b + 80; }
 bool is_magenta(Rgb c) { return c.r > c.g + 60 && c.b > c.g + 50; }
 bool is_barrel_red(Rgb c) { return c.r > 2 * c.g + 20 && c.r > 2 * c.b + 20; }
 bool is_plaster(Rgb c) { return c.r > 150 && c.g > 130 && c.b > 90 && c.r > c.b + 20; }
@@ -173,7 +175,8 @@ TEST(DemoObjectsPicture, EachKindOfObjectShowsItsColoursWhereItStands) {
         {"house walls", {2.0f, 56.5f, 2.0f}, is_plaster, 60},
         {"barrel", {-2.5f, 13.0f, 0.45f}, is_barrel_red, 20},
         {"sphere", {12.0f, 40.0f, 1.0f}, is_grey, 40},
-        {"ramp", {-4.0f, 40.0f, 0.2f}, is_grey, 10},
+        {"ramp's slope", {-4.0f, 39.5f, 0.3f}, is_asphalt, 10},
+        {"ramp's lip", {-4.0f, 41.85f, 0.78f}, is_yellow, 6},
         {"mesh object", {-15.0f, 45.0f, 1.0f}, is_magenta, 20},
     };
     for (const Probe& p : probes) {
@@ -182,6 +185,7 @@ TEST(DemoObjectsPicture, EachKindOfObjectShowsItsColoursWhereItStands) {
         std::printf("[measured] %s: %d pixels of its colour where it stands (empty world there: %d)\n", p.what, n,
                     in_empty);
         EXPECT_GE(n, p.min_pixels) << p.what << " is not in the picture where it stands";
+        EXPECT_LT(in_empty, p.min_pixels / 2) << p.what << ": its colour is there without it too";
     }
     // And the colours that are nowhere in an empty world are nowhere in it: no orange, magenta
     // or plaster anywhere above the HUD strip at the bottom.
@@ -251,8 +255,8 @@ TEST(DemoObjectsPicture, AForestOf5000TreesAnd200PropsKeepsAUsableFrameTime) {
                                .static_triangles;
     }
     std::printf("[measured] hills, %dx%d, llvmpipe: %.1f ms a frame without objects; %.1f ms with 5,000 trees and 200 "
-                "props (%d of %d chunks and %d of %d props drawn, %zu of %zu static triangles + props)\n",
-                width, height, empty_ms, forest_ms, forest_stats.chunks_drawn, forest_stats.chunks_total,
+                "props (%d of %d chunks drawn, %d of them coarse, %d of %d props, %zu of %zu static triangles + props)\n",
+                width, height, empty_ms, forest_ms, forest_stats.chunks_drawn, forest_stats.chunks_total, forest_stats.chunks_coarse,
                 forest_stats.props_drawn, forest_stats.props_total, forest_stats.triangles_drawn, static_triangles);
     EXPECT_EQ(empty_stats.chunks_total, 0);
     EXPECT_GT(forest_stats.chunks_drawn, 0);
@@ -260,4 +264,6 @@ TEST(DemoObjectsPicture, AForestOf5000TreesAnd200PropsKeepsAUsableFrameTime) {
     // The chase camera looks north: the chunks behind it and beside the view are not drawn.
     EXPECT_LT(forest_stats.chunks_drawn, forest_stats.chunks_total * 3 / 4);
     EXPECT_LT(forest_stats.triangles_drawn, static_triangles);
+    EXPECT_GT(forest_stats.chunks_coarse, 0); // the far ones, at the coarse detail
+    EXPECT_LT(forest_stats.chunks_coarse, forest_stats.chunks_drawn); // but not the near ones
 }
