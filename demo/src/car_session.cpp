@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "object_batches.hpp"
 #include "vde/files.hpp"
 #include "vde/telemetry.hpp"
 
@@ -30,6 +29,8 @@ void CarSession::build(const vde::Pose& pose, double speed) {
 void CarSession::step(const vde::DriverInputs& inputs) {
     sim_->set_inputs(id_, inputs);
     sim_->step();
+    for (const vde::CollisionEvent& e : sim_->collision_events())
+        frame_collisions_.push_back({sim_->time() + time_offset_s_, e});
     previous_ = current_;
     current_.state = sim_->state(id_);
     current_.state.time_s += time_offset_s_;
@@ -60,10 +61,7 @@ void CarSession::replace_vehicle(const vde::VehicleSettings& car, bool keep_spee
     build(pose, speed);
 }
 
-vde::ObjectState CarSession::object_state(int id) const {
-    const vde::WorldObject& o = world_.objects.at(static_cast<std::size_t>(id));
-    return placed_state(o, sim_->terrain_height(o.x_m, o.y_m));
-}
+vde::ObjectState CarSession::object_state(int id) const { return sim_->object_state(id); }
 
 void CarSession::restart() {
     time_offset_s_ = 0.0;

@@ -50,7 +50,7 @@ public:
 
     // The world's objects (ids index world().objects): where each is now. A rebuild (reset,
     // new settings) puts the props back where the world file placed them.
-    int object_count() const { return static_cast<int>(world_.objects.size()); }
+    int object_count() const { return sim_->object_count(); }
     vde::ObjectState object_state(int object_id) const;
 
 private:

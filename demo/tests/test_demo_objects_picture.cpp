@@ -1,7 +1,9 @@
 // The world's objects in the real app's picture (issue 11), on a private Xvfb (Mesa llvmpipe):
-// one of each kind stands ahead of the car, and each shows its colours where the camera
-// projects it, against the same frame drawn with an empty object list, where none of them is.
-// Also the frame time of a forest of 5,000 trees and 200 props, measured and printed.
+// in the fixture world (fixtures/objects_world.toml) one of each kind stands ahead of the car,
+// and each shows its colours where the camera projects it, against the same frame drawn with an
+// empty object list, where none of them is. vde-drive itself runs on that file, and a prop the
+// car knocks over is drawn where the physics has it. Also the frame time of a forest of 5,000
+// trees and 200 props, measured and printed.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include "audio/impact_trigger.hpp"
+#include "car_session.hpp"
 #include "drive_app.hpp"
 #include "frame_report.hpp"
 #include "object_renderer.hpp"
@@ -47,49 +51,7 @@ vde::WorldObject make(vde::ObjectShape shape, double x, double y) {
     return o;
 }
 
-// A mesh object's file: a 1 m cube in a magenta material, written beside the test's scratch.
-std::string write_cube_obj(const std::string& dir) {
-    std::ofstream(dir + "/cube.mtl") << "newmtl magenta\nKd 0.9 0.1 0.8\n";
-    std::ofstream obj(dir + "/cube.obj");
-    obj << "mtllib cube.mtl\nusemtl magenta\n";
-    for (int i = 0; i < 8; ++i)
-        obj << "v " << ((i & 1) ? 0.5 : -0.5) << ' ' << ((i & 2) ? 0.5 : -0.5) << ' ' << ((i & 4) ? 1.0 : 0.0) << "\n";
-    obj << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 2 4 8 6\nf 1 5 7 3\n";
-    return dir + "/cube.obj";
-}
-
-// One of each kind, ahead of a car at the origin facing north, spread across the view.
-std::vector<vde::WorldObject> one_of_each(const std::string& mesh_path) {
-    using S = vde::ObjectShape;
-    std::vector<vde::WorldObject> v;
-    vde::WorldObject tree = make(S::tree, -9.0, 30.0);
-    tree.radius_m = 0.35, tree.height_m = 3.5, tree.crown_radius_m = 2.5;
-    tree.x_m = -9.0, tree.y_m = 30.0;
-    v.push_back(tree);
-    vde::WorldObject cone = make(S::cone, 2.0, 12.0);
-    cone.radius_m = 0.25, cone.height_m = 0.9, cone.mass_kg = 3.0;
-    v.push_back(cone);
-    vde::WorldObject rock = make(S::rock, 7.0, 24.0);
-    rock.size_x_m = 2.5, rock.size_y_m = 2.0, rock.size_z_m = 1.6;
-    v.push_back(rock);
-    vde::WorldObject house = make(S::box, 2.0, 60.0);
-    house.size_x_m = 9.0, house.size_y_m = 7.0, house.size_z_m = 5.0;
-    v.push_back(house);
-    vde::WorldObject barrel = make(S::cylinder, -2.5, 13.0);
-    barrel.radius_m = 0.3, barrel.height_m = 0.9, barrel.mass_kg = 20.0;
-    v.push_back(barrel);
-    vde::WorldObject ball = make(S::sphere, 12.0, 40.0);
-    ball.radius_m = 1.0;
-    v.push_back(ball);
-    vde::WorldObject ramp = make(S::ramp, -4.0, 40.0);
-    ramp.size_x_m = 4.0, ramp.size_y_m = 3.0, ramp.size_z_m = 0.8, ramp.yaw_rad = 1.5707963267948966; // rising north, away
-    v.push_back(ramp);
-    vde::WorldObject statue = make(S::mesh, -15.0, 45.0);
-    statue.mesh = mesh_path;
-    statue.mesh_scale = 2.0;
-    v.push_back(statue);
-    return v;
-}
+const std::string fixture_world = VDE_SOURCE_DIR "/demo/tests/fixtures/objects_world.toml";
 
 Options small_options() {
     Options o;
@@ -107,10 +69,13 @@ std::unique_ptr<DriveApp> make_app(const Options& o, vde::WorldSettings world) {
     return std::make_unique<DriveApp>(o, std::move(world), std::move(car), meshes);
 }
 
-Picture draw(const std::vector<vde::WorldObject>& objects) {
-    const Options o = small_options();
+// The fixture world as its file says, or with its objects taken away.
+Picture draw(bool with_objects) {
+    Options o = small_options();
+    o.world = fixture_world;
     vde::WorldSettings world = vde::load_world(o.world);
-    world.objects = objects;
+    if (!with_objects) world.objects.clear();
+    const std::size_t count = world.objects.size();
     auto app = make_app(o, std::move(world));
     for (int i = 0; i < 30; ++i) app->advance(1.0 / 60.0); // the chase camera settles; the car stands
     RenderTarget target(width, height);
@@ -119,7 +84,7 @@ Picture draw(const std::vector<vde::WorldObject>& objects) {
     p.rgba = target.read_pixels();
     p.view_proj = app->view_proj();
     if (const char* dump = std::getenv("VDE_DEMO_TEST_DUMP")) // to look at: a folder for the pictures
-        write_png(std::string(dump) + "/objects_" + std::to_string(objects.size()) + ".png", width, height, p.rgba);
+        write_png(std::string(dump) + "/objects_" + std::to_string(count) + ".png", width, height, p.rgba);
     return p;
 }
 
@@ -161,10 +126,9 @@ int count_changed(const Picture& with, const Picture& without, V3 p, int radius_
 
 TEST(DemoObjectsPicture, EachKindOfObjectShowsItsColoursWhereItStands) {
     demo_test::Xvfb xvfb;
-    const std::string dir = demo_test::scratch_dir("objects_picture");
-    const std::vector<vde::WorldObject> objects = one_of_each(write_cube_obj(dir));
-    const Picture with = draw(objects);
-    const Picture without = draw({});
+    ASSERT_EQ(vde::load_world(fixture_world).objects.size(), 8u); // one of each kind
+    const Picture with = draw(true);
+    const Picture without = draw(false);
     // Same camera in both: the car stands still at the start.
     for (std::size_t i = 0; i < 16; ++i) ASSERT_NEAR(with.view_proj.m[i], without.view_proj.m[i], 1e-4f);
     const Probe probes[] = {
@@ -219,6 +183,7 @@ TEST(DemoObjectsPicture, AForestOf5000TreesAnd200PropsKeepsAUsableFrameTime) {
         t.radius_m = 0.25 + 0.1 * next(), t.height_m = 3.0 + 2.0 * next(), t.crown_radius_m = 1.8 + 1.2 * next();
         forest.push_back(t);
     }
+    for (vde::WorldObject& t : forest) t.material = 0;
     for (int i = 0; i < 200; ++i) {
         vde::WorldObject p = make(i % 2 ? vde::ObjectShape::cone : vde::ObjectShape::cylinder, -20.0 + 2.0 * (i % 20),
                                   12.0 + 3.0 * (i / 20));
@@ -227,6 +192,7 @@ TEST(DemoObjectsPicture, AForestOf5000TreesAnd200PropsKeepsAUsableFrameTime) {
     }
     auto frame_ms = [&](const std::vector<vde::WorldObject>& objects, ObjectDrawStats* stats) {
         vde::WorldSettings world = hills;
+        world.materials.push_back({"wood", 0.8, 0.1});
         world.objects = objects;
         auto app = make_app(o, std::move(world));
         for (int i = 0; i < 30; ++i) app->advance(1.0 / 60.0);
@@ -266,4 +232,69 @@ TEST(DemoObjectsPicture, AForestOf5000TreesAnd200PropsKeepsAUsableFrameTime) {
     EXPECT_LT(forest_stats.triangles_drawn, static_triangles);
     EXPECT_GT(forest_stats.chunks_coarse, 0); // the far ones, at the coarse detail
     EXPECT_LT(forest_stats.chunks_coarse, forest_stats.chunks_drawn); // but not the near ones
+}
+
+TEST(DemoObjectsPicture, VdeDriveDrivesTheFixtureWorld) {
+    demo_test::Xvfb xvfb;
+    const std::string png = demo_test::scratch_dir("fixture_run") + "/shot.png";
+    const demo_test::RunResult r = demo_test::run(demo_test::drive_exe() + " --world " + fixture_world +
+                                                  " --frames 60 --autopilot --size 320x180 --screenshot " + png);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err; // the mesh object's file was found
+    EXPECT_TRUE(std::filesystem::exists(png));
+}
+
+TEST(DemoObjectsPicture, AConeTheCarHitsFliesOffIsDrawnWhereItLandsAndIsAnImpact) {
+    demo_test::Xvfb xvfb;
+    Options o = small_options();
+    o.autopilot = true; // north along x = 0 from the origin, to 80 km/h
+    vde::WorldSettings world = vde::load_world(o.world);
+    world.materials.push_back({"cone plastic", 0.5, 0.3});
+    vde::WorldObject cone = make(vde::ObjectShape::cone, 0.0, 25.0);
+    cone.radius_m = 0.25, cone.height_m = 0.9, cone.mass_kg = 3.0;
+    world.objects.push_back(cone);
+    auto app = make_app(o, std::move(world));
+    vde::audio::ImpactTrigger trigger;
+    int cone_events = 0, impacts = 0;
+    bool first_sounded = false;
+    double last_sound_s = -1.0, closest_sounds_s = 1e9;
+    for (int frame = 0; frame < 6 * 60; ++frame) {
+        app->advance(1.0 / 60.0);
+        for (const TimedCollision& c : app->session().frame_collisions()) {
+            if (c.event.other != vde::ContactOther::object || c.event.other_id != 0) continue;
+            ++cone_events;
+            const bool sounded = trigger.consider(c.event, c.time_s).has_value();
+            if (cone_events == 1) first_sounded = sounded;
+            if (sounded && last_sound_s >= 0) closest_sounds_s = std::min(closest_sounds_s, c.time_s - last_sound_s);
+            if (sounded) last_sound_s = c.time_s;
+            impacts += sounded;
+            std::printf("  event t = %.3f s, part %d, impulse %.1f N s, approach %.2f m/s, began %d, at y = %.1f m%s\n",
+                        c.time_s, c.event.vehicle_part, c.event.impulse_n_s, c.event.relative_speed_m_s, c.event.began,
+                        c.event.point_m.y, sounded ? ": sounds" : "");
+        }
+    }
+    const vde::ObjectState s = app->session().object_state(0);
+    std::printf("[measured] the cone, hit at speed: %d events, %d impact sounds, now at (%.1f, %.1f, %.2f) m\n",
+                cone_events, impacts, s.position_m.x, s.position_m.y, s.position_m.z);
+    EXPECT_GT(cone_events, 0);
+    EXPECT_TRUE(first_sounded); // the strike
+    EXPECT_LT(impacts, cone_events); // not every step of the contact: the bounce 4 ms later is not a second sound
+    EXPECT_GE(closest_sounds_s, trigger.settings().cooldown_s);
+    EXPECT_GT(std::hypot(s.position_m.x - 0.0, s.position_m.y - 25.0), 3.0) << "the cone did not move";
+    // Drawn where it is now: seen from above its new place, orange is there.
+    RenderTarget target(width, height);
+    app->render_frame(target);
+    EXPECT_EQ(app->objects().stats().props_total, 1);
+    Picture p;
+    p.rgba = target.read_pixels();
+    p.view_proj = app->view_proj();
+    float px = 0, py = 0;
+    if (project_to_pixels(p.view_proj, to_v3(s.position_m), width, height, px, py) && px > 0 && px < width && py > 0 &&
+        py < height - 140) {
+        int orange = 0;
+        for (int y = std::max(0, int(py) - 30); y < std::min(height, int(py) + 30); ++y)
+            for (int x = std::max(0, int(px) - 30); x < std::min(width, int(px) + 30); ++x) orange += is_orange(p.at(x, y));
+        EXPECT_GT(orange, 0) << "the cone is not drawn where the physics has it";
+        std::printf("[measured] the cone drawn at (%.0f, %.0f) px: %d orange pixels round it\n", px, py, orange);
+    }
 }

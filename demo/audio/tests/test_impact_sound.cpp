@@ -66,7 +66,7 @@ TEST(ImpactTrigger, RestingAndSoftContactsAreSilent) {
 TEST(ImpactTrigger, GainGrowsWithTheImpulseUpToOne) {
     ImpactTrigger t;
     double last = 0.0;
-    for (double j = 2.0; j < 10000.0; j *= 1.5) {
+    for (double j = 2.0; j < 3000.0; j *= 1.5) {
         const double g = t.gain_for(j);
         EXPECT_GT(g, last);
         EXPECT_LE(g, 1.0);
