@@ -209,6 +209,11 @@ void WorldObjects::wake(Built& b) const {
     dBodySetPosition(b.body, p[0], p[1], p[2]);
     dBodySetRotation(b.body, dGeomGetRotation(g));
     dGeomSetBody(g, b.body);
+    // Attaching the body marks the geom's box stale, and a prop wakes in the middle of a car's
+    // collision pass, whose next pair with this geom asserts a fresh box: recompute it (the
+    // body is where the geom was, so the box is the same).
+    dReal box[6];
+    dGeomGetAABB(g, box);
     // ODE's auto-disable only tells when it has settled (half a second nearly still); refresh()
     // then takes the body away, so a sleeping prop costs the world step nothing at all.
     dBodySetAutoDisableFlag(b.body, 1);
