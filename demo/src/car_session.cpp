@@ -29,6 +29,8 @@ void CarSession::build(const vde::Pose& pose, double speed) {
 void CarSession::step(const vde::DriverInputs& inputs) {
     sim_->set_inputs(id_, inputs);
     sim_->step();
+    for (const vde::CollisionEvent& e : sim_->collision_events())
+        frame_collisions_.push_back({sim_->time() + time_offset_s_, e});
     previous_ = current_;
     current_.state = sim_->state(id_);
     current_.state.time_s += time_offset_s_;
@@ -58,6 +60,8 @@ void CarSession::replace_vehicle(const vde::VehicleSettings& car, bool keep_spee
     time_offset_s_ = current_.state.time_s;
     build(pose, speed);
 }
+
+vde::ObjectState CarSession::object_state(int id) const { return sim_->object_state(id); }
 
 void CarSession::restart() {
     time_offset_s_ = 0.0;
