@@ -31,7 +31,7 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
                  "Keys: W/S throttle/brake, A/D steer, Up/Down shift, F1 for the full list."};
     std::string camera = "chase", units = "kmh", size;
     app.add_option("--vehicle", o.vehicle, "Vehicle file (default vehicles/corvette_c5.toml)");
-    app.add_option("--world", o.world, "World file (default worlds/hills.toml)");
+    app.add_option("--world", o.world, "World file (default worlds/countryside.toml)");
     app.add_option("--frames", o.frames, "Stop after N frames")->check(CLI::NonNegativeNumber);
     app.add_flag("--autopilot", o.autopilot, "A scripted driver laps a course on the flat start area");
     app.add_option("--screenshot", o.screenshot,
@@ -76,7 +76,7 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
     parse_camera(camera.c_str(), o.camera);
     o.unit = units == "mph" ? SpeedUnit::mph : SpeedUnit::kmh;
     if (o.vehicle.empty()) o.vehicle = bundled("vehicles/corvette_c5.toml");
-    if (o.world.empty()) o.world = bundled("worlds/hills.toml");
+    if (o.world.empty()) o.world = bundled("worlds/countryside.toml");
     return std::nullopt;
 }
 

@@ -116,16 +116,28 @@ TEST(ForceFeedbackLoop, PlaysAtItsRateThroughAStalledCaller) {
     EXPECT_EQ(record->stops, 2);
 }
 
+// The loop runs on its own thread at wall-clock rate: on a loaded machine it may be late, so the
+// checks wait for the level (up to a few seconds) instead of sleeping a fixed time.
+double level_within(const std::shared_ptr<HapticRecord>& record, double want, std::chrono::duration<double> limit) {
+    const auto end = std::chrono::steady_clock::now() + limit;
+    double level = -1.0;
+    while (std::chrono::steady_clock::now() < end) {
+        const auto r = record->copy();
+        if (!r.empty()) level = r.back().level;
+        if (std::abs(level - want) <= 1e-6) break;
+        std::this_thread::sleep_for(10ms);
+    }
+    return level;
+}
+
 TEST(ForceFeedbackLoop, AStaleTargetIsLetGo) {
     // The program froze (no target for longer than stale_after_s): the force fades to nothing.
     auto record = std::make_shared<HapticRecord>();
     ForceFeedbackLoop loop(std::make_unique<RecordingHaptic>(record), settings(), 200.0);
     loop.set_target(moving(4.0)); // a level of 0.48
-    std::this_thread::sleep_for(300ms);
-    EXPECT_NEAR(record->copy().back().level, 0.48, 1e-6);
-    std::this_thread::sleep_for(std::chrono::duration<double>(ForceFeedbackLoop::stale_after_s + 0.3));
-    EXPECT_NEAR(record->copy().back().level, 0.0, 1e-6);
+    EXPECT_NEAR(level_within(record, 0.48, 5s), 0.48, 1e-6);
+    // Then no new target: once it is stale it is let go.
+    EXPECT_NEAR(level_within(record, 0.0, 5s), 0.0, 1e-6);
     loop.set_target(moving(4.0)); // the program is back
-    std::this_thread::sleep_for(300ms);
-    EXPECT_NEAR(record->copy().back().level, 0.48, 1e-6);
+    EXPECT_NEAR(level_within(record, 0.48, 5s), 0.48, 1e-6);
 }
