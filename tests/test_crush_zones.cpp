@@ -17,20 +17,6 @@
 namespace vde {
 namespace {
 
-WorldSettings barrier_world(double x_face) {
-    WorldSettings w = test::plane_world();
-    w.materials.push_back({"concrete", 0.8, 0.0});
-    WorldObject wall;
-    wall.shape = ObjectShape::box;
-    wall.x_m = x_face + 1.0;
-    wall.size_x_m = 2.0;
-    wall.size_y_m = 20.0;
-    wall.size_z_m = 2.0;
-    wall.material = 0;
-    w.objects.push_back(wall);
-    return w;
-}
-
 struct Crash {
     double max_crush = 0.0, residual = 0.0, pulse_s = 0.0, peak_force = 0.0, rebound_speed = 0.0;
     double ke_lost = 0.0, events_impulse = 0.0, momentum_change = 0.0;
@@ -38,7 +24,7 @@ struct Crash {
 };
 
 Crash barrier(const VehicleSettings& v, double speed_m_s) {
-    Simulation sim(barrier_world(30.0));
+    Simulation sim(test::wall_world(30.0, 2.0));
     const VehicleId car = sim.add_vehicle(v, {{0, 0, 0}, 0.0});
     test::run_until(sim, 0.5);
     // Start with the nose 1 m from the wall, so the speed the test sets is the speed it hits at.
@@ -130,7 +116,7 @@ TEST(CrushZones, ABodyWithoutZonesStaysRigidAndRepairUndoesTheCrush) {
     EXPECT_EQ(r.max_crush, 0.0);
     EXPECT_GT(-r.events_impulse, 0.0);
 
-    Simulation sim(barrier_world(30.0));
+    Simulation sim(test::wall_world(30.0, 2.0));
     const VehicleSettings v = test::shipped_vehicle("corvette_c5");
     const VehicleId car = sim.add_vehicle(v, {{20.0, 0, 0}, 0.0});
     test::run_until(sim, 0.3);
@@ -149,7 +135,7 @@ TEST(CrushZones, ABodyWithoutZonesStaysRigidAndRepairUndoesTheCrush) {
 TEST(CrushZones, PastItsDepthTheZoneIsRigidAndNothingTunnels) {
     const VehicleSettings v = test::shipped_vehicle("corvette_c5");
     const CrushZoneSettings& z = front_zone(v);
-    Simulation sim(barrier_world(30.0));
+    Simulation sim(test::wall_world(30.0, 2.0));
     const double nose_x = v.front_axle().position_x_m + v.body.front_overhang_m;
     const VehicleId car = sim.add_vehicle(v, {{0, 0, 0}, 0.0});
     test::run_until(sim, 0.5);

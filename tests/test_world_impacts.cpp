@@ -12,21 +12,6 @@
 namespace vde {
 namespace {
 
-// A concrete wall across the x axis, its near face at x_face, 0.5 m thick and 20 m wide.
-WorldSettings wall_world(double x_face) {
-    WorldSettings w = test::plane_world();
-    w.materials.push_back({"concrete", 0.8, 0.0});
-    WorldObject wall;
-    wall.shape = ObjectShape::box;
-    wall.x_m = x_face + 0.25;
-    wall.size_x_m = 0.5;
-    wall.size_y_m = 20.0;
-    wall.size_z_m = 2.0;
-    wall.material = 0;
-    w.objects.push_back(wall);
-    return w;
-}
-
 struct Impact {
     double momentum_lost_n_s = 0.0; // M·(v_before − v_after) along x, from the CG velocity
     double event_impulse_x_n_s = 0.0; // Σ of the events' impulse vectors along x on the car
@@ -39,7 +24,7 @@ Impact drive_into_wall(double speed_kmh) {
     const double x_face = 20.0;
     SimulationConfig cfg;
     cfg.collision_event_impulse_n_s = 0.0; // every contact, so the sum is the whole impulse
-    Simulation sim(wall_world(x_face), cfg);
+    Simulation sim(test::wall_world(x_face, 0.5), cfg);
     // The rigid body: these tests are about the rigid contact (tests/test_crush_zones.cpp has the
     // crushing one).
     VehicleSettings v = test::shipped_vehicle("corvette_c5");

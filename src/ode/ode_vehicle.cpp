@@ -377,8 +377,17 @@ void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
         dGeomID ground = env.terrain->geom();
         bool on_ramp_top = false;
         int ramp_surface = -1;
+        dReal wheel_box[6];
+        if (env.objects && !env.objects->drivable().empty()) dGeomGetAABB(w.geom, wheel_box);
         if (env.objects)
             for (const WorldObjects::Drivable& d : env.objects->drivable()) {
+                // Only ramps whose box the wheel's box meets: the collider is not free, and this runs
+                // for every wheel every step.
+                dReal ramp_box[6];
+                dGeomGetAABB(d.geom, ramp_box);
+                if (wheel_box[0] > ramp_box[1] || ramp_box[0] > wheel_box[1] || wheel_box[2] > ramp_box[3] ||
+                    ramp_box[2] > wheel_box[3] || wheel_box[4] > ramp_box[5] || ramp_box[4] > wheel_box[5])
+                    continue;
                 // A ramp is ground too: the tyre stands on whichever surface it sinks into deepest.
                 const auto on_ramp = find_wheel_contact(w.geom, d.geom, centre, axle_dir, axle(i).wheel_radius_m);
                 if (on_ramp && (!contact || on_ramp->depth > contact->depth)) {

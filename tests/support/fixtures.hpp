@@ -42,6 +42,22 @@ inline WorldSettings flat_trimesh_world(double size_x_m = 3000.0, double size_y_
 
 inline WorldSettings slope_world(double grade) { return with_standard_environment(make_slope_world(grade)); }
 
+// A concrete wall (friction 0.8, no bounce) across the x axis on the plane: its near face at
+// x_face_m, thickness_m thick, 20 m wide and 2 m high.
+inline WorldSettings wall_world(double x_face_m, double thickness_m) {
+    WorldSettings w = plane_world();
+    w.materials.push_back({"concrete", 0.8, 0.0});
+    WorldObject wall;
+    wall.shape = ObjectShape::box;
+    wall.x_m = x_face_m + 0.5 * thickness_m;
+    wall.size_x_m = thickness_m;
+    wall.size_y_m = 20.0;
+    wall.size_z_m = 2.0;
+    wall.material = 0;
+    w.objects.push_back(wall);
+    return w;
+}
+
 // Steps until the time reaches t_s.
 inline void run_until(Simulation& sim, double t_s) {
     while (sim.time() < t_s - 0.5 * sim.step_size()) sim.step();
