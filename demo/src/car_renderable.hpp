@@ -2,8 +2,10 @@
 // axle's mesh (a right wheel through the pose's mirroring matrix).
 #pragma once
 
+#include <cmath>
 #include <vector>
 
+#include "body_deformation.hpp"
 #include "car_meshes.hpp"
 #include "car_pose.hpp"
 #include "gl_util.hpp"
@@ -13,9 +15,22 @@ namespace drive {
 
 class CarRenderable {
 public:
-    CarRenderable(const CarMeshes& meshes, const vde::VehicleSettings& car) : body_(meshes.body) {
+    CarRenderable(const CarMeshes& meshes, const vde::VehicleSettings& car)
+        : body_(meshes.body), intact_body_(meshes.body), car_(car) {
         for (std::size_t k = 0; k < car.axles.size(); ++k) axle_wheels_.emplace_back(meshes.axle_wheel(k));
         for (const WheelSlot& s : wheel_slots(car)) wheel_axle_.push_back(static_cast<std::size_t>(s.axle));
+    }
+    // Dents the body as the car's crush zones say (body_deformation.hpp); the GPU copy is only
+    // rewritten when a dent has moved by a millimetre or more.
+    void show_damage(const vde::VehicleState& state) {
+        std::vector<BodyDent> dents = body_dents(car_, state);
+        bool same = dents.size() == dents_.size();
+        for (std::size_t k = 0; same && k < dents.size(); ++k)
+            same = dents[k].side == dents_[k].side && std::abs(dents[k].depth_m - dents_[k].depth_m) < 1e-3;
+        if (same) return;
+        dents_ = std::move(dents);
+        deform_body(intact_body_, car_, dents_, shown_body_);
+        body_.update_vertices(shown_body_);
     }
     void draw(MeshRenderer& r, const CarPose& pose) const {
         r.draw(body_, pose.body, 60.0f, 0.45f); // glossy paint
@@ -25,6 +40,9 @@ public:
 
 private:
     GpuMesh body_;
+    MeshData intact_body_, shown_body_;
+    vde::VehicleSettings car_;
+    std::vector<BodyDent> dents_;
     std::vector<GpuMesh> axle_wheels_;   // one per axle
     std::vector<std::size_t> wheel_axle_; // each wheel's axle, in the pose's wheel order
 };

@@ -52,6 +52,12 @@ void CarSession::reset_onto_wheels() {
     build(present_pose(), 0.0);
 }
 
+void CarSession::repair() {
+    sim_->repair(id_);
+    current_.state = sim_->state(id_);
+    current_.state.time_s += time_offset_s_;
+}
+
 void CarSession::replace_vehicle(const vde::VehicleSettings& car, bool keep_speed) {
     vde::validate_vehicle(car); // before anything changes, so a bad edit keeps the old car
     const vde::Pose pose = present_pose();

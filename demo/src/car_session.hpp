@@ -36,6 +36,8 @@ public:
     // Upright and standing at the car's present x, y and heading (at the start if it has left the
     // terrain).
     void reset_onto_wheels();
+    // Undoes the crash damage (vde::Simulation::repair) where the car stands.
+    void repair();
     // New settings for the same car, at its present place, heading and forward speed. Throws
     // vde::FileError when the settings break the vehicle rules (the old car is kept then).
     void replace_vehicle(const vde::VehicleSettings& car, bool keep_speed = true);

@@ -9,6 +9,7 @@
 #include <imgui.h>
 
 #include "car_renderable.hpp"
+#include "damage_text.hpp"
 #include "debug_vectors.hpp"
 #include "frame_report.hpp"
 #include "gear_selector.hpp"
@@ -130,6 +131,10 @@ void DriveApp::on_action(Action a) {
         session_->reset_onto_wheels();
         cameras_.snap();
         set_message("car reset onto its wheels");
+        break;
+    case Action::repair_car:
+        session_->repair();
+        set_message("car repaired");
         break;
     case Action::pause: paused_ = !paused_; break;
     case Action::next_vehicle: {
@@ -261,6 +266,7 @@ HudInputs DriveApp::hud_inputs() const {
     hi.vehicle_name = car.name;
     hi.camera_name = camera_name(cameras_.mode());
     hi.message = message_;
+    hi.damage = damage_text(car, shown_.state);
     if (devices_) {
         for (const std::string& n : devices_->device_names()) hi.devices += (hi.devices.empty() ? "" : ", ") + n;
         hi.force_feedback = devices_->has_force_feedback();
@@ -291,6 +297,7 @@ void DriveApp::render_frame(RenderTarget& target) {
     if (!options_.hide_car) {
         if (!wireframe_)
             shadow_->draw(vp, car, pose, light_, [this](double x, double y) { return session_->terrain_height(x, y); });
+        car_gfx_->show_damage(shown_.state);
         mesh_renderer_->begin(vp, view_.eye, light_);
         car_gfx_->draw(*mesh_renderer_, pose);
         mesh_renderer_->end();

@@ -77,6 +77,13 @@ GpuMesh::GpuMesh(const MeshData& d) : count_(static_cast<GLsizei>(d.indices.size
     glBindVertexArray(0);
 }
 
+void GpuMesh::update_vertices(const MeshData& d) {
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(d.vertices.size() * sizeof(MeshVertex)),
+                    d.vertices.data());
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
 GpuMesh::~GpuMesh() {
     if (ebo_) glDeleteBuffers(1, &ebo_);
     if (vbo_) glDeleteBuffers(1, &vbo_);

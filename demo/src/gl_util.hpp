@@ -51,6 +51,8 @@ public:
 
     void draw() const;
     bool empty() const { return count_ == 0; }
+    // New vertex data for the same triangles (a dented body): as many vertices as before.
+    void update_vertices(const MeshData& data);
 
 private:
     GLuint vao_ = 0, vbo_ = 0, ebo_ = 0;

@@ -12,6 +12,7 @@ const std::vector<KeyHelp>& key_help() {
         {"E", "starter: restarts a stalled engine (press the clutch or select neutral)"},
         {"G", "automatic / manual gearbox"},
         {"R", "reset the car onto its wheels"},
+        {"K", "repair the crash damage"},
         {"P", "pause"},
         {"V, 1-9", "next car, choose a car"},
         {"F1", "this key list"},
@@ -56,6 +57,7 @@ std::optional<Action> Keyboard::handle(const SDL_Event& e) {
     case SDL_SCANCODE_DOWN: return Action::shift_down;
     case SDL_SCANCODE_G: return Action::toggle_gearbox;
     case SDL_SCANCODE_R: return Action::reset_car;
+    case SDL_SCANCODE_K: return Action::repair_car;
     case SDL_SCANCODE_P: return Action::pause;
     case SDL_SCANCODE_V: return Action::next_vehicle;
     case SDL_SCANCODE_F1: return Action::help;

@@ -19,6 +19,7 @@ enum class Action {
     shift_down,
     toggle_gearbox,   // automatic <-> manual
     reset_car,        // back onto its wheels where it is
+    repair_car,       // K: undo the crash damage where it stands
     pause,
     next_vehicle,
     choose_vehicle_1, // number keys choose a car directly

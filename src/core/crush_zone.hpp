@@ -16,6 +16,9 @@ public:
     // loading line when c is deeper than ever, else on the unloading line from the deepest point.
     // Updates the deepest crush; c beyond max_crush_m is held there (the rigid contact takes over).
     double force(double c);
+    // The same force without remembering the crush: for a search over where two zones in
+    // series meet.
+    double force_at(double c) const;
     // The permanent crush the zone shows once unloaded, m.
     double residual_m() const { return residual_; }
     double deepest_m() const { return deepest_; }

@@ -111,11 +111,11 @@ const WheelArray& Powertrain::step(double dt_s, const DriverInputs& in, const Wh
     last_wheel_torque_ = 0.0;
     for (double t : torque_) last_wheel_torque_ += t;
     engine_omega_ = std::max(0.0, engine_omega_ + dt_s * (engine_torque_ - clutch_torque_) / engine_.inertia());
-    if (engine_.running() && engine_omega_ < engine_.stall_omega()) engine_.stall();
+    if (engine_.running() && (seized_ || engine_omega_ < engine_.stall_omega())) engine_.stall();
     // The starter cranks a declutched engine; it fires from cranking speed and the governor takes
     // it up to idle.
     const bool declutched = !connected || in.clutch > 0.9;
-    if (!engine_.running() && in.starter && declutched) {
+    if (!engine_.running() && in.starter && declutched && !seized_) {
         engine_.restart();
         engine_omega_ = std::max(engine_omega_, engine_.stall_omega());
     }

@@ -42,6 +42,10 @@ public:
     int gear() const { return gearbox_.gear(); }
     const Engine& engine() const { return engine_; }
     const Gearbox& gearbox() const { return gearbox_; }
+    // A seized engine (crash damage) stops at once and the starter cannot turn it; unseizing
+    // (repair) lets the starter restart it.
+    void set_seized(bool seized) { seized_ = seized; }
+    bool seized() const { return seized_; }
     // Share of the propeller-shaft torque that reaches each wheel when all turn alike.
     const WheelArray& torque_share() const { return driveline_.share(); }
 
@@ -59,6 +63,7 @@ private:
     double drive_radius_m_; // wheel radius of the axle that takes most of the drive, m
     double road_load_nm() const;
     double engine_omega_;
+    bool seized_ = false;
     double accel_filtered_ = 0.0; // car's longitudinal acceleration, filtered, m/s²
     double last_wheel_torque_ = 0.0; // sum over the wheels, N·m
     double wheel_torque_filtered_ = 0.0; // N·m

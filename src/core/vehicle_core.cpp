@@ -1,5 +1,6 @@
 #include "core/vehicle_core.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -21,7 +22,7 @@ VehicleCore::VehicleCore(const VehicleSettings& settings, double step_s)
       feedback_samples_(wheels_.size()), brakes_(settings, wheels_), bars_(settings, wheels_),
       linkage_(settings, wheels_), aids_(settings),
       powertrain_(std::make_unique<Powertrain>(settings, spin_inertia(settings, wheels_), step_s)),
-      requests_(wheels_.size()) {
+      damage_(settings, wheels_), requests_(wheels_.size()) {
     if (settings.steering.column) column_.emplace(*settings.steering.column);
     for (const WheelInfo& w : wheels_) {
         const TyreSettings& t = settings.axles[w.axle].tyre;
@@ -65,6 +66,13 @@ void VehicleCore::steer(const DriverInputs& inputs, double dt_s) {
     command_ = command;
     steering_.angles(command, scratch_);
     for (std::size_t i = 0; i < wheels_.size(); ++i) requests_[i].steer_rad = scratch_[i];
+    if (!damage_.any()) return;
+    // A bent wheel points off by its bend; a broken steering arm no longer follows the command.
+    for (std::size_t i = 0; i < wheels_.size(); ++i) {
+        const int w = static_cast<int>(i);
+        if (damage_.wheel(w).steering_broken) requests_[i].steer_rad = 0.0;
+        requests_[i].steer_rad += damage_.steer_offset_rad(w);
+    }
 }
 
 const std::vector<WheelRequest>& VehicleCore::update(double dt_s, const DriverInputs& inputs,
@@ -85,6 +93,8 @@ const std::vector<WheelRequest>& VehicleCore::update(double dt_s, const DriverIn
         in.throttle = governed_throttle(in.throttle, road, settings_->gameplay.top_speed_limit_m_s);
     }
     in.throttle *= aids_.throttle_scale(dt_s, slip_, powertrain_->torque_share());
+    in.throttle = std::min(in.throttle, damage_.throttle_cap());
+    powertrain_->set_seized(damage_.engine_seized());
     const WheelArray& drive = powertrain_->step(dt_s, in, omega_, car_accel_m_s2);
     brakes_.torques(inputs.brake, inputs.handbrake, aids_.brake_scale(dt_s, slip_), brake_);
     bars_.forces(travel_, scratch_);
@@ -96,7 +106,8 @@ const std::vector<WheelRequest>& VehicleCore::update(double dt_s, const DriverIn
         const double radius = axle_of(static_cast<int>(i)).wheel_radius_m;
         // The surface's coefficient adds to the tyre's (0 on the base surface of every world
         // without surfaces, so the sum is the tyre's own bit for bit).
-        const double crr = tyres_[i]->rolling_resistance(std::abs(omega_[i]) * radius) + wheels[i].rolling_resistance;
+        const double crr = tyres_[i]->rolling_resistance(std::abs(omega_[i]) * radius) + wheels[i].rolling_resistance +
+                           damage_.extra_rolling_resistance(static_cast<int>(i));
         r.resist_nm = brake_[i] + crr * wheels[i].load_n * radius;
         r.anti_roll_n = scratch_[i];
         r.linkage_n = linkage_n_[i];

@@ -13,6 +13,7 @@
 #include "core/aero_loads.hpp"
 #include "core/anti_roll_bars.hpp"
 #include "core/brakes.hpp"
+#include "core/damage.hpp"
 #include "core/driver_aids.hpp"
 #include "core/powertrain.hpp"
 #include "core/steering.hpp"
@@ -85,6 +86,12 @@ public:
     AeroForces aero(double air_density_kg_m3, const Vec3& velocity_m_s);
     const std::vector<double>& axle_downforce_n() const { return downforce_n_; }
 
+    // Crash damage (core/damage.hpp): the model reports the wheels' hits and the front crush; the
+    // core then steers, drives and rolls the damaged car. The model applies grip_scale and
+    // radius_loss_m at its tyre contacts.
+    Damage& damage() { return damage_; }
+    const Damage& damage() const { return damage_; }
+
 private:
     const VehicleSettings* settings_;
     std::vector<WheelInfo> wheels_;
@@ -100,6 +107,7 @@ private:
     SuspensionLinkage linkage_;
     DriverAids aids_;
     std::unique_ptr<Powertrain> powertrain_;
+    Damage damage_;
     std::vector<WheelRequest> requests_;
     // Scratch arrays for the per-step calls, sized once.
     WheelArray omega_, slip_, travel_, scratch_, brake_, fx_, fy_, linkage_n_;

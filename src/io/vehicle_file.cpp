@@ -21,6 +21,7 @@
 #include "core/steering.hpp"
 #include "core/tyre_model.hpp"
 #include "io/crush_zones_file.hpp"
+#include "io/damage_file.hpp"
 #include "io/gameplay_file.hpp"
 #include "io/magic_formula_file.hpp"
 #include "io/toml_overrides.hpp"
@@ -956,6 +957,7 @@ VehicleSettings load_vehicle(const std::string& path, const FileOverrides& overr
     }
     s.gameplay = io::read_gameplay(top, s.axles.size());
     s.crush_zones = io::read_crush_zones(top);
+    s.damage = io::read_damage(top);
     top.finish();
 
     check_rules(s, at, SimulationConfig{}.step_s);
@@ -967,6 +969,7 @@ VehicleSettings load_vehicle(const std::string& path, const FileOverrides& overr
 void validate_vehicle(const VehicleSettings& settings, double step_s) {
     check_rules(settings, Locator(settings.source_path.empty() ? "<code>" : settings.source_path), step_s);
     io::check_crush_zones(settings, settings.source_path.empty() ? "<code>" : settings.source_path);
+    io::check_damage(settings.damage, settings.source_path.empty() ? "<code>" : settings.source_path);
     core::check_gameplay(settings, settings.source_path.empty() ? "<code>" : settings.source_path);
 }
 

@@ -30,6 +30,10 @@ public:
     // zone took it, make no rigid contact. False: make one, with geom.depth reduced by the crush
     // the zone has already given way (the structure is rigid past its max crush).
     virtual bool take(dContactGeom& geom, bool body_is_g1, const PartyTag* other) = 0;
+    // The same for a contact with another car's body (other->crush: its zones, if it has any):
+    // the two cars' zones crush in series. True: taken; false: make a rigid contact with the
+    // depth reduced by what the zones gave way.
+    virtual bool take_car(dContactGeom& geom, bool body_is_g1, const PartyTag* other) = 0;
 };
 
 // Material of one side of a contact (vde/world_objects.hpp gives the rule for two).

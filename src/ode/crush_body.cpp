@@ -72,7 +72,71 @@ bool CrushBody::take(dContactGeom& geom, bool body_is_g1, const PartyTag* other)
     return true;
 }
 
+bool CrushBody::take_car(dContactGeom& geom, bool body_is_g1, const PartyTag* other) {
+    auto* other_body = dynamic_cast<CrushBody*>(other->crush);
+    const Vec3 n = body_is_g1 ? to_vec(geom.normal) : -1.0 * to_vec(geom.normal);
+    const int mine = zone_of(n);
+    const int theirs = other_body ? other_body->zone_of(-1.0 * n) : -1;
+    if (mine < 0 && theirs < 0) return false;
+    const double room = (mine >= 0 ? zones_[static_cast<std::size_t>(mine)].settings().max_crush_m : 0.0) +
+                        (theirs >= 0 ? other_body->zones_[static_cast<std::size_t>(theirs)].settings().max_crush_m : 0.0);
+    if (geom.depth > room) {
+        // Both structures have given their full depth: rigid past it.
+        geom.depth -= room;
+        return false;
+    }
+    const dBodyID other_id = dGeomGetBody(body_is_g1 ? geom.g2 : geom.g1);
+    auto it = std::find_if(car_hits_.begin(), car_hits_.end(), [&](const CarHit& h) {
+        return h.zone == mine && h.other_zone == theirs && h.other == other_id;
+    });
+    if (it == car_hits_.end()) {
+        car_hits_.push_back({mine, theirs, other_body, other_id, *other, -1.0, {}, {}});
+        it = car_hits_.end() - 1;
+    }
+    if (geom.depth > it->depth) {
+        it->depth = geom.depth;
+        it->point = to_vec(geom.pos);
+        it->normal = n;
+    }
+    return true;
+}
+
+void CrushBody::apply_car_hit(CarHit& h, ContactLog& log, double step_s) {
+    core::CrushZone* a = h.zone >= 0 ? &zones_[static_cast<std::size_t>(h.zone)] : nullptr;
+    core::CrushZone* b = h.other_zone >= 0 ? &h.other_body->zones_[static_cast<std::size_t>(h.other_zone)] : nullptr;
+    // In series the two zones carry one force: split the overlap where they balance. Each law is
+    // non-decreasing in its own crush, so their difference is monotone in this car's share.
+    double mine = a ? h.depth : 0.0;
+    if (a && b) {
+        double lo = 0.0, hi = h.depth;
+        for (int k = 0; k < 50; ++k) {
+            const double mid = 0.5 * (lo + hi);
+            if (a->force_at(mid) < b->force_at(h.depth - mid)) lo = mid;
+            else hi = mid;
+        }
+        mine = 0.5 * (lo + hi);
+    }
+    const double theirs = h.depth - mine;
+    const double fa = a ? a->force(mine) : 0.0, fb = b ? b->force(theirs) : 0.0;
+    const double f = a && b ? 0.5 * (fa + fb) : (a ? fa : fb);
+    const Vec3 force = f * h.normal;
+    dBodyAddForceAtPos(chassis_, force.x, force.y, force.z, h.point.x, h.point.y, h.point.z);
+    dBodyAddForceAtPos(h.other, -force.x, -force.y, -force.z, h.point.x, h.point.y, h.point.z);
+    dVector3 vm{0, 0, 0}, vo{0, 0, 0};
+    dBodyGetPointVel(chassis_, h.point.x, h.point.y, h.point.z, vm);
+    dBodyGetPointVel(h.other, h.point.x, h.point.y, h.point.z, vo);
+    const double approach = -dot(to_vec(vm) - to_vec(vo), h.normal);
+    // The lower-index car names a car-to-car event, as for rigid contacts (contact_log.cpp).
+    if (tag_->id < h.other_tag.id)
+        log.record_impulse(*tag_, &h.other_tag, h.point, h.normal, step_s * force, approach, h.zone, mine);
+    else
+        log.record_impulse(h.other_tag, tag_, h.point, -1.0 * h.normal, -step_s * force, approach, h.other_zone,
+                           theirs);
+}
+
 void CrushBody::apply(ContactLog& log, double step_s) {
+    for (CarHit& h : car_hits_) apply_car_hit(h, log, step_s);
+    car_hits_.clear();
     for (std::size_t k = 0; k < zones_.size(); ++k) {
         Hit& h = hits_[k];
         if (!h.any) continue;

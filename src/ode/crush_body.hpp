@@ -21,6 +21,7 @@ public:
               double step_s);
 
     bool take(dContactGeom& geom, bool body_is_g1, const PartyTag* other) override;
+    bool take_car(dContactGeom& geom, bool body_is_g1, const PartyTag* other) override;
     // After the collision phase: each zone's force on the body (and the reaction on a movable
     // other) for the step, and its record in the log.
     void apply(ContactLog& log, double step_s);
@@ -43,8 +44,20 @@ private:
         PartyTag other_tag;
         bool other_is_terrain = true;
     };
+    // A contact with another car's body this step, kept by one of the two cars (the lower index
+    // of those with zones): the deepest per pair of zones.
+    struct CarHit {
+        int zone = -1, other_zone = -1; // -1: that side is rigid there
+        CrushBody* other_body = nullptr; // the other car's zones, or null
+        dBodyID other = nullptr;
+        PartyTag other_tag;
+        double depth = 0.0;
+        Vec3 point, normal; // normal into this car
+    };
+    void apply_car_hit(CarHit& h, ContactLog& log, double step_s);
     std::vector<core::CrushZone> zones_;
     std::vector<Hit> hits_;
+    std::vector<CarHit> car_hits_;
     dBodyID chassis_;
     const PartyTag* tag_;
 };

@@ -373,7 +373,9 @@ void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
         w.has_contact_joint = false;
         const Vec3 centre = to_vec(dBodyGetPosition(w.body));
         const Vec3 axle_dir = body_axis(w.body, 1);
-        auto contact = find_wheel_contact(w.geom, env.terrain->geom(), centre, axle_dir, axle(i).wheel_radius_m);
+        // A flat tyre rolls lower on its rim (core/damage.hpp); x − 0 leaves an intact one's radius exact.
+        const double rolling_radius = axle(i).wheel_radius_m - core_->damage().radius_loss_m(i);
+        auto contact = find_wheel_contact(w.geom, env.terrain->geom(), centre, axle_dir, rolling_radius);
         dGeomID ground = env.terrain->geom();
         bool on_ramp_top = false;
         int ramp_surface = -1;
@@ -389,7 +391,7 @@ void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
                     ramp_box[2] > wheel_box[3] || wheel_box[4] > ramp_box[5] || ramp_box[4] > wheel_box[5])
                     continue;
                 // A ramp is ground too: the tyre stands on whichever surface it sinks into deepest.
-                const auto on_ramp = find_wheel_contact(w.geom, d.geom, centre, axle_dir, axle(i).wheel_radius_m);
+                const auto on_ramp = find_wheel_contact(w.geom, d.geom, centre, axle_dir, rolling_radius);
                 if (on_ramp && (!contact || on_ramp->depth > contact->depth)) {
                     contact = on_ramp;
                     ground = d.geom;
@@ -402,7 +404,7 @@ void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
         const Vec3 at = contact ? contact->position : centre;
         w.surface = on_ramp_top ? ramp_surface : surfaces.surface_at(at.x, at.y);
         w.surface_class = surfaces.surface_class(w.surface);
-        const double scale = surfaces.grip_scale(w.surface);
+        const double scale = surfaces.grip_scale(w.surface) * core_->damage().grip_scale(i);
         if (!contact) continue;
         const Vec3 n = contact->normal;
         w.contact_normal = n;
@@ -417,7 +419,7 @@ void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
         const double omega = dot(to_vec(dBodyGetAngularVel(w.body)), axle_dir);
         // The tyre rolls on the distance from hub to contact, which the stiff contact's resting
         // penetration (about the surface layer) shortens a little.
-        const double radius = axle(i).wheel_radius_m - contact->depth;
+        const double radius = rolling_radius - contact->depth;
         w.slip_ratio = (omega * radius - vx) / std::max(std::abs(vx), slip_speed_floor_m_s);
         w.slip_angle = -std::atan2(vy, std::max(std::abs(vx), 1e-9));
         if (std::abs(vx) < 1e-9 && std::abs(vy) < 1e-9) w.slip_angle = 0.0;
@@ -576,7 +578,39 @@ void OdeVehicle::update_state(double h, bool moved) {
         for (std::size_t k = 0; k < s.crush.size(); ++k)
             s.crush[k] = {crush_->zones()[k].deepest_m(), crush_->zones()[k].residual_m()};
     }
+    copy_damage(s);
     state_ = std::move(s);
+}
+
+void OdeVehicle::copy_damage(VehicleState& s) const {
+    const core::Damage& d = core_->damage();
+    s.engine_limp = d.engine_limp();
+    s.engine_seized = d.engine_seized();
+    for (int i = 0; i < wheel_count(); ++i) {
+        const core::WheelDamage& w = d.wheel(i);
+        WheelState& ws = s.wheels[static_cast<std::size_t>(i)];
+        ws.toe_offset_rad = w.toe_rad;
+        ws.camber_offset_rad = w.camber_rad;
+        ws.steering_broken = w.steering_broken;
+        ws.tyre_flat = w.flat;
+    }
+}
+
+void OdeVehicle::take_wheel_hit(int wheel, const Vec3& impulse) {
+    // Into the car's frame: Rᵀ J.
+    const dReal* R = dBodyGetRotation(chassis_);
+    core_->damage().wheel_impulse(wheel, {R[0] * impulse.x + R[4] * impulse.y + R[8] * impulse.z,
+                                          R[1] * impulse.x + R[5] * impulse.y + R[9] * impulse.z,
+                                          R[2] * impulse.x + R[6] * impulse.y + R[10] * impulse.z});
+}
+
+void OdeVehicle::end_damage_step() {
+    double front = 0.0;
+    if (crush_)
+        for (const core::CrushZone& z : crush_->zones())
+            if (z.settings().side == CrushSide::front) front = z.residual_m();
+    core_->damage().end_step(front);
+    copy_damage(state_);
 }
 
 void OdeVehicle::set_forward_speed(double speed) {
@@ -604,10 +638,13 @@ void OdeVehicle::continue_from(const OdeVehicle& old) {
     state_.distance_m = old.state_.distance_m;
     state_.time_s = time_s_;
     if (crush_ && old.crush_) crush_->continue_from(*old.crush_);
+    core_->damage().continue_from(old.core_->damage());
+    copy_damage(state_);
 }
 
 void OdeVehicle::repair() {
     if (crush_) crush_->repair();
+    core_->damage().repair();
     update_state(0.0, false);
 }
 

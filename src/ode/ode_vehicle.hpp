@@ -54,7 +54,11 @@ public:
     void apply_crush(ContactLog& log, double step_s) {
         if (crush_) crush_->apply(log, step_s);
     }
-    // Undoes every crush (the repair of the API).
+    // After the step's collision events: an impulse on wheel k from an object or another car
+    // (world frame, N·s) for the damage model; then, once per step, the end of it.
+    void take_wheel_hit(int wheel, const Vec3& impulse_n_s);
+    void end_damage_step();
+    // Undoes every crush and all damage (the repair of the API).
     void repair();
 
     VehicleState state() const { return state_; }
@@ -67,6 +71,7 @@ private:
     int wheel_count() const { return static_cast<int>(wheels_.size()); }
     double spin_rate(int i) const;
     double suspension_travel(int i) const; // compression from design ride height, m
+    void copy_damage(VehicleState& s) const;
     void apply_steering(const std::vector<core::WheelRequest>& req);
     void apply_suspension_limits(const StepEnvironment& env);
     void apply_suspension_forces(const std::vector<core::WheelRequest>& req);

@@ -86,6 +86,7 @@ private:
     dSpaceID car_spaces_ = nullptr;
     mutable ode::ContactLog log_; // mutable: env() hands it to the cars, which add to it while stepping
     std::vector<CollisionEvent> events_;
+    std::vector<CollisionEvent> all_events_; // this step's, before the config's impulse filter
     std::vector<std::unique_ptr<ode::OdeVehicle>> vehicles_;
     unsigned long rng_state_ = 0;
     // This world's own threading implementation: ODE's default one is a single object that all
@@ -200,7 +201,21 @@ void OdeBackend::step() {
     }
     for (auto& v : vehicles_)
         if (v) v->finish_step(e);
-    log_.collect(config_.step_s, config_.collision_event_impulse_n_s, events_);
+    // Every contact feeds the damage model, however small; the events list keeps what the
+    // config asks for.
+    log_.collect(config_.step_s, 0.0, all_events_);
+    for (const CollisionEvent& c : all_events_) {
+        if (c.vehicle_part >= 0 && vehicles_[static_cast<std::size_t>(c.vehicle)])
+            vehicles_[static_cast<std::size_t>(c.vehicle)]->take_wheel_hit(c.vehicle_part, c.impulse_vector_n_s);
+        if (c.other == ContactOther::vehicle && c.other_part >= 0 && vehicles_[static_cast<std::size_t>(c.other_id)])
+            vehicles_[static_cast<std::size_t>(c.other_id)]->take_wheel_hit(
+                c.other_part, Vec3{-c.impulse_vector_n_s.x, -c.impulse_vector_n_s.y, -c.impulse_vector_n_s.z});
+    }
+    for (auto& v : vehicles_)
+        if (v) v->end_damage_step();
+    events_.clear();
+    for (const CollisionEvent& c : all_events_)
+        if (c.began || c.impulse_n_s >= config_.collision_event_impulse_n_s) events_.push_back(c);
     dJointGroupEmpty(contacts_);
 }
 
@@ -223,7 +238,16 @@ void OdeBackend::collide_cars_with_each_other() {
             // Bodywork against bodywork, or a tyre (rubber, the reference material) against either.
             const ode::ContactMaterial m1 = t1->part < 0 ? c->body : ode::tyre_rubber;
             const ode::ContactMaterial m2 = t2->part < 0 ? c->body : ode::tyre_rubber;
-            for (int i = 0; i < n; ++i) c->log->add(c->world, c->contacts, raw[i], t1, t2, m1, m2);
+            // Body on body: the crush zones of either car take it (in series when both have
+            // one), kept by the lower-index car of those that have zones.
+            const bool bodies = t1->part < 0 && t2->part < 0 && (t1->crush || t2->crush);
+            const bool first_keeps = t1->crush && (!t2->crush || t1->id < t2->id);
+            for (int i = 0; i < n; ++i) {
+                if (bodies && (first_keeps ? t1->crush->take_car(raw[i], true, t2)
+                                           : t2->crush->take_car(raw[i], false, t1)))
+                    continue;
+                c->log->add(c->world, c->contacts, raw[i], t1, t2, m1, m2);
+            }
         });
     });
 }

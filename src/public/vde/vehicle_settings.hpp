@@ -238,6 +238,30 @@ struct CrushZoneSettings {
     double max_crush_m = 0.0;        // depth of the crushable structure; beyond it the body is rigid, m
 };
 
+// Damage that matters to driving ([damage], issue 13). A wheel's hit is the impulse it takes
+// from objects and other cars over one contact episode (consecutive steps of touching); a hit past
+// a threshold bends its suspension, punctures its tyre or breaks its steering. The engine goes
+// into limp mode, then seizes, as the front zone's permanent crush grows. Every threshold 0 turns
+// its effect off; the defaults leave a car that never takes damage.
+struct DamageSettings {
+    double wheel_bend_impulse_n_s = 0.0;        // a hit past this bends the suspension, N·s; 0: never
+    double toe_deg_per_kn_s = 0.0;              // toe offset per kN·s of the hit beyond the threshold, deg/(kN·s)
+    double max_toe_deg = 0.0;                   // the bend's toe offset is capped here, deg
+    double camber_deg_per_kn_s = 0.0;           // camber offset per kN·s beyond the threshold, deg/(kN·s)
+    double max_camber_deg = 0.0;                // the bend's camber offset is capped here, deg
+    // Camber thrust as an equivalent slip angle: camber stiffness / cornering stiffness, so a
+    // camber offset γ steers the wheel's force as a toe of ratio·γ would, dimensionless.
+    double camber_thrust_ratio = 0.0;
+    double steering_break_impulse_n_s = 0.0;    // a steered wheel's hit past this breaks its steering arm, N·s; 0: never
+    double tyre_puncture_impulse_n_s = 0.0;     // a hit past this deflates the tyre, N·s; 0: never
+    double flat_tyre_grip_scale = 1.0;          // a flat tyre's friction × this, dimensionless
+    double flat_tyre_rolling_resistance = 0.0;  // Crr a flat tyre adds, force / load, dimensionless
+    double flat_tyre_radius_loss_m = 0.0;       // how much lower a flat tyre rolls, m
+    double engine_limp_crush_m = 0.0;           // front zone's permanent crush that sends the engine into limp mode, m; 0: never
+    double engine_limp_throttle = 1.0;          // the most throttle limp mode lets through, 0..1
+    double engine_seize_crush_m = 0.0;          // front zone's permanent crush that stops the engine for good (until repaired), m; 0: never
+};
+
 struct VehicleSettings {
     std::string name;
     std::string source_path; // file the settings came from (empty if built in code)
@@ -253,6 +277,7 @@ struct VehicleSettings {
     DriverAidSettings aids;
     GameplaySettings gameplay;
     std::vector<CrushZoneSettings> crush_zones; // none: a rigid body that never deforms
+    DamageSettings damage;
 
     // The outermost axles, which bound the wheelbase.
     const AxleSettings& front_axle() const { return axles.front(); }

@@ -40,6 +40,13 @@ struct WheelState {
     // tyre sound and the HUD. Off the ground: the surface below the wheel.
     int surface = -1;
     SurfaceClass surface_class = SurfaceClass::asphalt;
+    // Crash damage (VehicleSettings::damage): a bent suspension's offsets (toe positive turning
+    // the wheel's front left, camber positive leaning its top left), a broken steering arm (the
+    // wheel no longer follows the steering) and a flat tyre.
+    double toe_offset_rad = 0.0;
+    double camber_offset_rad = 0.0;
+    bool steering_broken = false;
+    bool tyre_flat = false;
 };
 
 // One crush zone's damage (VehicleSettings::crush_zones, same order).
@@ -70,6 +77,10 @@ struct VehicleState {
     std::vector<WheelState> wheels; // one per wheel, in the order above
     double distance_m = 0.0;        // path length travelled, m
     std::vector<CrushState> crush;  // one per crush zone; empty for a rigid body
+    // Crash damage to the engine (VehicleSettings::damage): limp mode caps the throttle; a seized
+    // engine has stopped and the starter cannot turn it until the car is repaired.
+    bool engine_limp = false;
+    bool engine_seized = false;
 };
 
 } // namespace vde
