@@ -115,6 +115,12 @@ void AnalyticVehicle::continue_from(const AnalyticVehicle& old) {
 void AnalyticVehicle::step() {
     const double h = h_, M = geo_.mass_kg, g = gravity_;
     const GroundPlane start = plane_;
+    // A flat car that never leaves the ground: the assists see its speeds and yaw rate only.
+    core::BodySample body;
+    body.forward_speed_m_s = u_;
+    body.lateral_speed_m_s = v_;
+    body.angular_velocity_rad_s = {0.0, 0.0, r_};
+    core_->sense_body(body);
     core_->steer(inputs_, h);
     for (std::size_t i = 0; i < 4; ++i) steer_[i] = core_->requests()[i].steer_rad;
 
@@ -196,7 +202,8 @@ void AnalyticVehicle::step() {
         for (std::size_t i = 0; i < 4; ++i)
             lat[i] = {geo_.x_from_cg_m[i], geo_.y_from_cg_m[i], steer_[i], fx_[i], ca[i],
                       lim[i].lateral * grip[i] * load_[i]};
-        const LateralStep t = two_track_step(M, geo_.yaw_inertia_kgm2, u_new, v_, r_, drag_y + grav_y, 0.0, lat, h);
+        const LateralStep t = two_track_step(M, geo_.yaw_inertia_kgm2, u_new, v_, r_, drag_y + grav_y,
+                                                core_->body_torque_nm().z, lat, h);
         v_new = v_ + w * (t.v_m_s - v_);
         r_new = r_ + w * (t.r_rad_s - r_);
         fy = t.lateral_force_n;

@@ -41,6 +41,9 @@ VehicleCore::VehicleCore(const VehicleSettings& settings, double step_s)
     for (const AxleSettings& a : settings.axles)
         downforce_area_m2_.push_back(settings.gameplay.downforce_scale * a.downforce_area_m2);
     downforce_n_.assign(settings.axles.size(), 0.0);
+    load_.assign(n, 0.0);
+    grip_.assign(n, 0.0);
+    assists_.emplace(settings, wheels_, tyres_);
 }
 
 AeroForces VehicleCore::aero(double air_density, const Vec3& v) {
@@ -62,6 +65,20 @@ void VehicleCore::steer(const DriverInputs& inputs, double dt_s) {
     } else if (column_) {
         column_->follow(command * column_->lock_rad(), dt_s);
     }
+    if (!inputs.steer_by_torque && assists_->stability_active()) {
+        // The stability assist's reference is the driver's wish, not the counter-steer help's.
+        steering_.angles(assists_->intended_command(command), scratch_);
+        intended_steer_rad_ = 0.0;
+        int n = 0;
+        for (std::size_t i = 0; i < wheels_.size(); ++i) {
+            if (wheels_[i].axle != 0) continue;
+            intended_steer_rad_ += scratch_[i];
+            ++n;
+        }
+        intended_steer_rad_ /= n;
+    }
+    // Steering by torque, the driver's hands hold the column: the assist cannot turn it for them.
+    if (!inputs.steer_by_torque && assists_->steering_active()) command = assists_->steer_command(command);
     command_ = command;
     steering_.angles(command, scratch_);
     for (std::size_t i = 0; i < wheels_.size(); ++i) requests_[i].steer_rad = scratch_[i];
@@ -87,6 +104,14 @@ const std::vector<WheelRequest>& VehicleCore::update(double dt_s, const DriverIn
     in.throttle *= aids_.throttle_scale(dt_s, slip_, powertrain_->torque_share());
     const WheelArray& drive = powertrain_->step(dt_s, in, omega_, car_accel_m_s2);
     brakes_.torques(inputs.brake, inputs.handbrake, aids_.brake_scale(dt_s, slip_), brake_);
+    if (assists_->stability_active() || assists_->torque_active()) {
+        for (std::size_t i = 0; i < wheels_.size(); ++i) {
+            load_[i] = wheels[i].load_n;
+            grip_[i] = wheels[i].grip_scale;
+        }
+        if (assists_->stability_active()) assists_->add_brakes(intended_steer_rad_, grip_, brakes_, brake_);
+        body_torque_nm_ = assists_->body_torque_nm(dt_s, inputs, load_);
+    }
     bars_.forces(travel_, scratch_);
     if (linkage_.active()) linkage_.forces(fx_, fy_, linkage_n_);
     for (std::size_t i = 0; i < wheels_.size(); ++i) {

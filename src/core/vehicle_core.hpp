@@ -12,6 +12,8 @@
 
 #include "core/aero_loads.hpp"
 #include "core/anti_roll_bars.hpp"
+#include "core/assists.hpp"
+#include "core/body_sample.hpp"
 #include "core/brakes.hpp"
 #include "core/driver_aids.hpp"
 #include "core/powertrain.hpp"
@@ -64,6 +66,14 @@ public:
     Powertrain& powertrain() { return *powertrain_; }
     const Powertrain& powertrain() const { return *powertrain_; }
 
+    // What the body did in the last step, for the gameplay assists (core/assists.hpp); before
+    // steer(). A model that never calls it leaves the assists seeing a car at rest, upright.
+    void sense_body(const BodySample& body) { assists_->sense(body); }
+    const Assists& assists() const { return *assists_; }
+    // The assists' torque on the body from the last update, body frame (x roll, y pitch, z yaw),
+    // N·m; zero with them off. The model applies it to the body alone.
+    const Vec3& body_torque_nm() const { return body_torque_nm_; }
+
     // Steer angles, first each step: a model needs them before it measures its wheels' slips. By
     // angle the driver's command sets them; by torque (inputs.steer_by_torque, which needs a
     // [steering.column]) the column turns under the driver's torque and the road's torque of the
@@ -104,6 +114,10 @@ private:
     // Scratch arrays for the per-step calls, sized once.
     WheelArray omega_, slip_, travel_, scratch_, brake_, fx_, fy_, linkage_n_;
     std::vector<double> downforce_area_m2_, downforce_n_;
+    std::optional<Assists> assists_; // after the tyres, which the stability assist reads
+    double intended_steer_rad_ = 0.0; // the driver's front road-wheel angle before counter-steer help, rad
+    Vec3 body_torque_nm_;
+    WheelArray load_, grip_;
 };
 
 } // namespace vde::core

@@ -954,7 +954,7 @@ VehicleSettings load_vehicle(const std::string& path, const FileOverrides& overr
         s.aids.traction_control = r.boolean("traction_control");
         r.finish();
     }
-    s.gameplay = io::read_gameplay(top, s.axles.size());
+    s.gameplay = io::read_gameplay(top, s);
     s.crush_zones = io::read_crush_zones(top);
     top.finish();
 

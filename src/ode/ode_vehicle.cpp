@@ -470,6 +470,7 @@ void OdeVehicle::add_body_contacts(const StepEnvironment& env) {
 }
 
 void OdeVehicle::prepare_step(const StepEnvironment& env) {
+    core_->sense_body(body_sample());
     core_->steer(inputs_, env.step_s);
     for (int i = 0; i < wheel_count(); ++i) {
         const Wheel& w = *wheels_[i];
@@ -493,8 +494,23 @@ void OdeVehicle::prepare_step(const StepEnvironment& env) {
     cancel_anchor_couples();
     apply_suspension_limits(env);
     apply_aero(env.settings->air_density_kg_m3);
+    // The gameplay assists' torque (drift assist, air control, self-righting) acts on the body alone.
+    const Vec3& t = core_->body_torque_nm();
+    if (t.x != 0.0 || t.y != 0.0 || t.z != 0.0) dBodyAddRelTorque(chassis_, t.x, t.y, t.z);
     add_tyre_contacts(env);
     add_body_contacts(env);
+}
+
+core::BodySample OdeVehicle::body_sample() const {
+    const Vec3 fwd = body_axis(chassis_, 0), left = body_axis(chassis_, 1), up = body_axis(chassis_, 2);
+    const Vec3 v = to_vec(dBodyGetLinearVel(chassis_)), w = to_vec(dBodyGetAngularVel(chassis_));
+    core::BodySample b;
+    b.forward_speed_m_s = dot(v, fwd);
+    b.lateral_speed_m_s = dot(v, left);
+    b.normal_speed_m_s = dot(v, up);
+    b.angular_velocity_rad_s = {dot(w, fwd), dot(w, left), dot(w, up)};
+    b.up_in_body = {fwd.z, left.z, up.z};
+    return b;
 }
 
 void OdeVehicle::finish_step(const StepEnvironment& env) {

@@ -75,6 +75,7 @@ private:
     void apply_aero(double air_density);
     void add_tyre_contacts(const StepEnvironment& env);
     void add_body_contacts(const StepEnvironment& env);
+    core::BodySample body_sample() const; // the chassis's motion for the gameplay assists
     // moved: false when the state changes by decree (a new speed), not by a step, so the path
     // length does not grow.
     void update_state(double h, bool moved = true);

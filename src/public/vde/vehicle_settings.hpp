@@ -221,6 +221,21 @@ struct GameplaySettings {
     double top_speed_limit_m_s = 0.0;    // a governor closes the throttle as the road speed nears this, m/s; 0: none
     double downforce_scale = 1.0;        // every axle's downforce_area_m2 × this, dimensionless
     std::vector<double> axle_grip_scale; // tyre friction × this, one per axle, front first; empty: all 1
+
+    // The assists (docs/vehicle-format.md#gameplay). Each is a driver's input, a brake request or
+    // a torque on the body, worked out by the core from what the body and wheels measured; a 0
+    // switches it off. `preset` in a file fills them from the vehicle's own mass and inertia.
+    double preset_blend = 0.0;               // the file's preset: 0 simulation .. 1 arcade (the values below hold it), dimensionless
+    double steering_assist_speed_m_s = 0.0;  // speed at which the steering command's scale is halfway to its minimum, m/s; 0: off
+    double steering_assist_min_scale = 1.0;  // the command's scale at high speed, dimensionless
+    double counter_steer_gain = 0.0;         // road-wheel angle added per radian of body slip angle, rad/rad
+    double stability_assist_gain_s_per_rad = 0.0; // a wheel's share of its full-pedal torque per rad/s of yaw-rate error, s/rad
+    double drift_assist_max_slip_rad = 0.0;  // body slip angle the drift assist lets the car reach, rad
+    double drift_assist_torque_nm_per_rad = 0.0; // yaw torque per radian of slip beyond it, N·m/rad; 0: off
+    double air_control_pitch_torque_nm = 0.0; // pitch torque at full throttle (nose down) or brake (nose up) while airborne, N·m
+    double air_control_roll_torque_nm = 0.0;  // roll torque at full steering (towards the steered side) while airborne, N·m
+    double self_righting_torque_nm = 0.0;     // roll torque that turns a car on its roof or side back onto its wheels, N·m
+    double self_righting_max_speed_m_s = 3.0; // self-righting acts only below this speed, m/s
 };
 
 // One crush zone of the body ([[crush_zones]], issue 13): the linear crush model of accident
