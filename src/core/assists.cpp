@@ -4,7 +4,7 @@ namespace vde::core {
 
 Assists::Assists(const VehicleSettings& s, const std::vector<WheelInfo>& wheels,
                  const std::vector<std::unique_ptr<TyreModel>>& tyres)
-    : steering_(s.gameplay, s.steering.lock_angle_rad), stability_(s, wheels, tyres), drift_(s.gameplay),
+    : steering_(s, *tyres.back()), stability_(s, wheels, tyres), drift_(s.gameplay),
       air_(s.gameplay), righting_(s.gameplay) {}
 
 Vec3 Assists::body_torque_nm(double dt_s, const DriverInputs& inputs, std::span<const double> load) {

@@ -1,10 +1,12 @@
 // Steering assist (a gameplay assist, vde::GameplaySettings): the driver's steering command as
 // the wheels get it. A speed-sensitive ratio shrinks the command as speed rises, so a full
-// stick at speed asks for less lock; counter-steer help adds a road-wheel angle towards the
-// direction of travel when the body slides. Both only change the driver's input.
+// stick at speed asks for less lock; counter-steer help adds opposite lock once the rear axle
+// slides past its tyres' peak slip angle (in an ordinary corner it does nothing). Both only
+// change the driver's input.
 #pragma once
 
 #include "core/body_sample.hpp"
+#include "core/tyre_model.hpp"
 #include "vde/vehicle_settings.hpp"
 
 namespace vde::core {
@@ -20,8 +22,8 @@ double body_slip_angle_rad(const BodySample& body);
 
 class SteeringAssist {
 public:
-    // lock_rad: the road-wheel angle a full command gives the front axle.
-    SteeringAssist(const GameplaySettings& gameplay, double lock_rad);
+    // rear_tyre: the rearmost axle's, whose peak slip angle marks a slide.
+    SteeringAssist(const VehicleSettings& settings, const TyreModel& rear_tyre);
 
     bool active() const { return speed_m_s_ > 0.0 || gain_ > 0.0; }
     // The command's scale at a forward speed: s_min + (1 − s_min)·v0²/(v0² + v²), 1 at rest and
@@ -29,11 +31,15 @@ public:
     double ratio_scale(double speed_m_s) const;
     // The driver's command with the speed-sensitive ratio, before counter-steer help, −1..1.
     double scaled_command(double command, const BodySample& body) const;
-    // What the wheels get: scaled_command plus gain·β / lock (in command units), clamped to −1..1.
+    // The rear axle's slip angle, atan((v_y − b·r)/|v_x|) with b the CG's distance ahead of it, rad.
+    double rear_slip_angle_rad(const BodySample& body) const;
+    // What the wheels get: scaled_command plus gain·(α_r − clamp(α_r, ±α_peak)) / lock (in
+    // command units), clamped to −1..1.
     double command(double command, const BodySample& body) const;
 
 private:
     double speed_m_s_, min_scale_, gain_, lock_rad_;
+    double cg_to_rear_m_, rear_peak_slip_rad_;
 };
 
 } // namespace vde::core
