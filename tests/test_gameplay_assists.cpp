@@ -439,3 +439,63 @@ TEST(GameplayAssists, StabilityAssistCutsTheYawRateErrorOnLowGrip) {
     EXPECT_LT(e_on.integral_rad, 0.7 * e_off.integral_rad);
     EXPECT_LT(e_on.overshoot_rad_s, 0.5 * e_off.overshoot_rad_s);
 }
+
+// The drift assist's law (core/drift_assist.hpp) written out: past β_max a yaw torque k·(β − ±β_max)
+// back towards the travel, nothing within it.
+TEST(GameplayAssists, DriftAssistTorqueMatchesItsLaw) {
+    const test::TempDir dir;
+    const VehicleSettings v = load_vehicle(
+        cartoon_with(dir, "drift_assist_max_slip_rad = 0.35\ndrift_assist_torque_nm_per_rad = 8000\n"));
+    core::VehicleCore core(v, 0.002);
+    std::vector<core::WheelSample> wheels(4);
+    for (core::WheelSample& w : wheels) w.load_n = 1500.0;
+    for (double beta : {-0.6, -0.2, 0.0, 0.3, 0.5}) {
+        core::BodySample body;
+        body.forward_speed_m_s = 20.0;
+        body.lateral_speed_m_s = 20.0 * std::tan(beta);
+        core.sense_body(body);
+        core.steer({}, 0.002);
+        core.update(0.002, {}, wheels, 0.0);
+        const double excess = beta > 0.35 ? beta - 0.35 : beta < -0.35 ? beta + 0.35 : 0.0;
+        EXPECT_NEAR(core.body_torque_nm().z, 8000.0 * excess, 1e-9) << beta;
+        EXPECT_EQ(core.body_torque_nm().x, 0.0);
+        EXPECT_EQ(core.body_torque_nm().y, 0.0);
+    }
+}
+
+namespace {
+// The largest body slip angle of a handbrake turn at 20 m/s on grip 0.5: full lock and the
+// handbrake for 0.8 s, then straight ahead and off the brake, watched for 3 s, rad.
+double handbrake_slide(const VehicleSettings& v) {
+    WorldSettings world = test::plane_world();
+    world.friction_scale = 0.5;
+    Simulation sim(world);
+    const VehicleId id = sim.add_vehicle(v, {{0, 0, 0}, 0});
+    sim.set_velocity(id, 20.0);
+    sim.set_inputs(id, {.steering = 1.0, .handbrake = 1.0, .gear = 0});
+    double peak = 0.0;
+    while (sim.time() < 3.0) {
+        if (sim.time() >= 0.8) sim.set_inputs(id, {.gear = 0});
+        sim.step();
+        const VehicleState s = sim.state(id);
+        const double vx = dot(s.velocity, body_x(s.orientation)), vy = dot(s.velocity, body_y(s.orientation));
+        if (std::hypot(vx, vy) > 4.0) peak = std::max(peak, std::abs(std::atan2(vy, std::abs(vx))));
+    }
+    return peak;
+}
+} // namespace
+
+// On the ODE car the plain cartoon spins round in a handbrake turn on grip 0.5 (its slip reaches
+// 90°); with the drift assist (20,000 N·m/rad, 50 s⁻² on the file's yaw inertia) the torque past
+// 0.35 rad turns the nose back and the slide peaks at well under half that.
+TEST(GameplayAssists, DriftAssistCatchesAHandbrakeSpin) {
+    const test::TempDir dir;
+    const VehicleSettings off = load_vehicle(cartoon_with(dir, "", "off.toml"));
+    const VehicleSettings on = load_vehicle(cartoon_with(
+        dir, "drift_assist_max_slip_rad = 0.35\ndrift_assist_torque_nm_per_rad = 20000\n", "on.toml"));
+    const double b_off = handbrake_slide(off), b_on = handbrake_slide(on);
+    std::printf("handbrake turn: peak body slip off %.3f rad, with the drift assist %.3f rad (limit 0.35)\n", b_off,
+                b_on);
+    EXPECT_GT(b_off, 0.7);
+    EXPECT_LT(b_on, 0.5 * b_off);
+}
