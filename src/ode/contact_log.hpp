@@ -26,14 +26,15 @@ struct PartyTag {
 class CrushSink {
 public:
     virtual ~CrushSink() = default;
-    // Offers a contact of the body (geom.g1 is the body when body_is_g1) with `other`. True: the
-    // zone took it, make no rigid contact. False: make one, with geom.depth reduced by the crush
-    // the zone has already given way (the structure is rigid past its max crush).
-    virtual bool take(dContactGeom& geom, bool body_is_g1, const PartyTag* other) = 0;
+    // Offers a contact of the body (geom.g1 is the body when body_is_g1) with `other`, whose
+    // materials combine to `friction` (the rigid contact's mu). True: the zone took it, make no
+    // rigid contact. False: make one, with geom.depth reduced by the crush the zone has already
+    // given way (the structure is rigid past its max crush).
+    virtual bool take(dContactGeom& geom, bool body_is_g1, const PartyTag* other, double friction) = 0;
     // The same for a contact with another car's body (other->crush: its zones, if it has any):
     // the two cars' zones crush in series. True: taken; false: make a rigid contact with the
     // depth reduced by what the zones gave way.
-    virtual bool take_car(dContactGeom& geom, bool body_is_g1, const PartyTag* other) = 0;
+    virtual bool take_car(dContactGeom& geom, bool body_is_g1, const PartyTag* other, double friction) = 0;
 };
 
 // Material of one side of a contact (vde/world_objects.hpp gives the rule for two).

@@ -10,6 +10,8 @@ namespace vde::ode {
 namespace {
 // A contact belongs to a zone when its push is within 45° of the zone's inward direction.
 constexpr double zone_cone_cos = 0.7071;
+// Below this sliding speed a zone's friction is eased in linearly, m/s.
+constexpr double slip_speed_m_s = 0.05;
 } // namespace
 
 CrushBody::CrushBody(const std::vector<CrushZoneSettings>& zones, dBodyID chassis, const PartyTag* tag,
@@ -49,7 +51,7 @@ int CrushBody::zone_of(const Vec3& n_world) const {
     return -1;
 }
 
-bool CrushBody::take(dContactGeom& geom, bool body_is_g1, const PartyTag* other) {
+bool CrushBody::take(dContactGeom& geom, bool body_is_g1, const PartyTag* other, double friction) {
     const Vec3 n = body_is_g1 ? to_vec(geom.normal) : -1.0 * to_vec(geom.normal);
     const int k = zone_of(n);
     if (k < 0) return false;
@@ -68,11 +70,12 @@ bool CrushBody::take(dContactGeom& geom, bool body_is_g1, const PartyTag* other)
         h.other = dGeomGetBody(body_is_g1 ? geom.g2 : geom.g1);
         h.other_is_terrain = other == nullptr;
         if (other) h.other_tag = *other;
+        h.friction = friction;
     }
     return true;
 }
 
-bool CrushBody::take_car(dContactGeom& geom, bool body_is_g1, const PartyTag* other) {
+bool CrushBody::take_car(dContactGeom& geom, bool body_is_g1, const PartyTag* other, double friction) {
     auto* other_body = dynamic_cast<CrushBody*>(other->crush);
     const Vec3 n = body_is_g1 ? to_vec(geom.normal) : -1.0 * to_vec(geom.normal);
     const int mine = zone_of(n);
@@ -90,7 +93,7 @@ bool CrushBody::take_car(dContactGeom& geom, bool body_is_g1, const PartyTag* ot
         return h.zone == mine && h.other_zone == theirs && h.other == other_id;
     });
     if (it == car_hits_.end()) {
-        car_hits_.push_back({mine, theirs, other_body, other_id, *other, -1.0, {}, {}});
+        car_hits_.push_back({mine, theirs, other_body, other_id, *other, -1.0, {}, {}, friction});
         it = car_hits_.end() - 1;
     }
     if (geom.depth > it->depth) {
@@ -119,13 +122,11 @@ void CrushBody::apply_car_hit(CarHit& h, ContactLog& log, double step_s) {
     const double theirs = h.depth - mine;
     const double fa = a ? a->force(mine) : 0.0, fb = b ? b->force(theirs) : 0.0;
     const double f = a && b ? 0.5 * (fa + fb) : (a ? fa : fb);
-    const Vec3 force = f * h.normal;
-    dBodyAddForceAtPos(chassis_, force.x, force.y, force.z, h.point.x, h.point.y, h.point.z);
-    dBodyAddForceAtPos(h.other, -force.x, -force.y, -force.z, h.point.x, h.point.y, h.point.z);
     dVector3 vm{0, 0, 0}, vo{0, 0, 0};
     dBodyGetPointVel(chassis_, h.point.x, h.point.y, h.point.z, vm);
     dBodyGetPointVel(h.other, h.point.x, h.point.y, h.point.z, vo);
     const double approach = -dot(to_vec(vm) - to_vec(vo), h.normal);
+    const Vec3 force = push(f, h.point, h.normal, h.friction, h.other);
     // The lower-index car names a car-to-car event, as for rigid contacts (contact_log.cpp).
     if (tag_->id < h.other_tag.id)
         log.record_impulse(*tag_, &h.other_tag, h.point, h.normal, step_s * force, approach, h.zone, mine);
@@ -141,17 +142,31 @@ void CrushBody::apply(ContactLog& log, double step_s) {
         Hit& h = hits_[k];
         if (!h.any) continue;
         const double f = zones_[k].force(h.depth);
-        const Vec3 force = f * h.normal;
-        dBodyAddForceAtPos(chassis_, force.x, force.y, force.z, h.point.x, h.point.y, h.point.z);
-        if (h.other) dBodyAddForceAtPos(h.other, -force.x, -force.y, -force.z, h.point.x, h.point.y, h.point.z);
         dVector3 vm{0, 0, 0}, vo{0, 0, 0};
         dBodyGetPointVel(chassis_, h.point.x, h.point.y, h.point.z, vm);
         if (h.other) dBodyGetPointVel(h.other, h.point.x, h.point.y, h.point.z, vo);
         const double approach = -dot(to_vec(vm) - to_vec(vo), h.normal);
+        const Vec3 force = push(f, h.point, h.normal, h.friction, h.other);
         log.record_impulse(*tag_, h.other_is_terrain ? nullptr : &h.other_tag, h.point, h.normal, step_s * force,
                            approach, static_cast<int>(k), h.depth);
         h = Hit{};
     }
+}
+
+Vec3 CrushBody::push(double f, const Vec3& p, const Vec3& n, double mu, dBodyID other) {
+    // A crushing body still scrapes along what it hit: Coulomb friction μ·F against the sliding
+    // velocity, eased in below slip_speed so a body at rest on it does not chatter.
+    dVector3 vm{0, 0, 0}, vo{0, 0, 0};
+    dBodyGetPointVel(chassis_, p.x, p.y, p.z, vm);
+    if (other) dBodyGetPointVel(other, p.x, p.y, p.z, vo);
+    const Vec3 rel = to_vec(vm) - to_vec(vo);
+    const Vec3 slide = rel - dot(rel, n) * n;
+    const double speed = length(slide);
+    Vec3 force = f * n;
+    if (mu > 0.0 && speed > 0.0) force = force - (mu * f * std::min(1.0, speed / slip_speed_m_s) / speed) * slide;
+    dBodyAddForceAtPos(chassis_, force.x, force.y, force.z, p.x, p.y, p.z);
+    if (other) dBodyAddForceAtPos(other, -force.x, -force.y, -force.z, p.x, p.y, p.z);
+    return force;
 }
 
 void CrushBody::repair() {

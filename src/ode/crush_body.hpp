@@ -20,8 +20,8 @@ public:
     CrushBody(const std::vector<CrushZoneSettings>& zones, dBodyID chassis, const PartyTag* tag, double mass_kg,
               double step_s);
 
-    bool take(dContactGeom& geom, bool body_is_g1, const PartyTag* other) override;
-    bool take_car(dContactGeom& geom, bool body_is_g1, const PartyTag* other) override;
+    bool take(dContactGeom& geom, bool body_is_g1, const PartyTag* other, double friction) override;
+    bool take_car(dContactGeom& geom, bool body_is_g1, const PartyTag* other, double friction) override;
     // After the collision phase: each zone's force on the body (and the reaction on a movable
     // other) for the step, and its record in the log.
     void apply(ContactLog& log, double step_s);
@@ -43,7 +43,12 @@ private:
         dBodyID other = nullptr;   // the other side's body, if it moves
         PartyTag other_tag;
         bool other_is_terrain = true;
+        double friction = 0.0;
     };
+    // The zone's force at a point: `normal_n` along n (into this car) and the Coulomb friction
+    // it carries against the sliding there; applied to this body and, reversed, to `other`.
+    // Returns the whole force on this body, N.
+    Vec3 push(double normal_n, const Vec3& point, const Vec3& n, double friction, dBodyID other);
     // A contact with another car's body this step, kept by one of the two cars (the lower index
     // of those with zones): the deepest per pair of zones.
     struct CarHit {
@@ -53,6 +58,7 @@ private:
         PartyTag other_tag;
         double depth = 0.0;
         Vec3 point, normal; // normal into this car
+        double friction = 0.0;
     };
     void apply_car_hit(CarHit& h, ContactLog& log, double step_s);
     std::vector<core::CrushZone> zones_;

@@ -243,8 +243,8 @@ void OdeBackend::collide_cars_with_each_other() {
             const bool bodies = t1->part < 0 && t2->part < 0 && (t1->crush || t2->crush);
             const bool first_keeps = t1->crush && (!t2->crush || t1->id < t2->id);
             for (int i = 0; i < n; ++i) {
-                if (bodies && (first_keeps ? t1->crush->take_car(raw[i], true, t2)
-                                           : t2->crush->take_car(raw[i], false, t1)))
+                if (bodies && (first_keeps ? t1->crush->take_car(raw[i], true, t2, m1.friction * m2.friction)
+                                           : t2->crush->take_car(raw[i], false, t1, m1.friction * m2.friction)))
                     continue;
                 c->log->add(c->world, c->contacts, raw[i], t1, t2, m1, m2);
             }

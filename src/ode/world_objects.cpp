@@ -279,8 +279,9 @@ void WorldObjects::collide_pair(dGeomID a, dGeomID b, ContactLog& log, dJointGro
     for (int i = 0; i < n; ++i) {
         // A car body's crush zone takes what fixed objects it hits softly, until it has given its
         // full depth. A prop is too light to crush a car: its contact stays rigid.
-        if (ta && ta->crush && is_static(tb) && ta->crush->take(raw[i], true, tb)) continue;
-        if (tb && tb->crush && is_static(ta) && tb->crush->take(raw[i], false, ta)) continue;
+        const double mu = ma.friction * mb.friction; // the rule of log.add
+        if (ta && ta->crush && is_static(tb) && ta->crush->take(raw[i], true, tb, mu)) continue;
+        if (tb && tb->crush && is_static(ta) && tb->crush->take(raw[i], false, ta, mu)) continue;
         log.add(world_, contacts, raw[i], ta, tb, ma, mb);
     }
 }
