@@ -6,7 +6,20 @@ pybind11_add_module(vde_python MODULE
   src/bind_bench.cpp src/bind_sweep.cpp)
 set_target_properties(vde_python PROPERTIES OUTPUT_NAME _vde LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/vde)
 target_link_libraries(vde_python PRIVATE vde_bench)
+# src/ for the sweep journal (src/sweep/sweep_journal.hpp): the Dask runner keeps the journal in
+# the client, in the same format as `vde sweep`'s.
+target_include_directories(vde_python PRIVATE ${PROJECT_SOURCE_DIR}/src)
 vde_warnings(vde_python)
+
+# `vde sweep --dask` runs `python3 -m vde sweep` (src/cli/python_handoff.cpp): it needs the
+# interpreter these bindings are for, and where the package sits relative to an installed `vde`.
+if(TARGET vde_cli)
+  cmake_path(ABSOLUTE_PATH VDE_PYTHON_INSTALL_DIR BASE_DIRECTORY ${CMAKE_INSTALL_PREFIX} OUTPUT_VARIABLE vde_py_abs)
+  cmake_path(ABSOLUTE_PATH CMAKE_INSTALL_BINDIR BASE_DIRECTORY ${CMAKE_INSTALL_PREFIX} OUTPUT_VARIABLE vde_bin_abs)
+  file(RELATIVE_PATH vde_py_rel ${vde_bin_abs} ${vde_py_abs})
+  set_property(SOURCE ${PROJECT_SOURCE_DIR}/src/cli/python_handoff.cpp DIRECTORY ${PROJECT_SOURCE_DIR}/src APPEND PROPERTY
+               COMPILE_DEFINITIONS VDE_PYTHON_EXECUTABLE="${Python_EXECUTABLE}" VDE_PYTHON_RELATIVE_DIR="${vde_py_rel}")
+endif()
 
 file(GLOB VDE_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vde/*.py)
 foreach(f ${VDE_PYTHON_FILES})

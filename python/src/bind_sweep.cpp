@@ -1,5 +1,6 @@
-// Sweeps: load_sweep, the points, one point at a time (what a Dask worker runs) and a whole
-// sweep on local threads. Results are the dicts of `vde sweep`'s JSON.
+// Sweeps: load_sweep, the points, one point at a time (what a Dask worker runs), a whole sweep
+// on local threads, and the journal on its own for the Dask runner (python/vde/sweeps.py), which
+// keeps it in the client process. Results are the dicts of `vde sweep`'s JSON.
 #include <fstream>
 #include <optional>
 #include <string>
@@ -8,6 +9,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "sweep/sweep_journal.hpp" // private (src/): the same journal format as `vde sweep`'s
 #include "vde/sweep.hpp"
 
 namespace py = pybind11;
@@ -28,6 +30,20 @@ py::dict result_dict(const SweepSpec& spec, const SweepResult& r) {
     d["metrics"] = metrics;
     d["error"] = r.error;
     return d;
+}
+
+// Back from a point's dict to a SweepResult, so what is written is the bytes `vde sweep` writes.
+SweepResult result_from_dict(const SweepSpec& spec, const py::handle& h) {
+    const py::dict p = py::reinterpret_borrow<py::dict>(h);
+    SweepResult r;
+    r.index = p["point"].cast<int>();
+    const py::dict values = p["values"].cast<py::dict>();
+    for (const SweepParameter& param : spec.parameters) r.values.push_back(values[py::str(param.key)].cast<double>());
+    r.ok = p["ok"].cast<bool>();
+    r.error = p["error"].cast<std::string>();
+    for (const auto& [name, value] : p["metrics"].cast<py::dict>())
+        r.metrics.push_back({name.cast<std::string>(), value.cast<double>()});
+    return r;
 }
 
 } // namespace
@@ -73,20 +89,8 @@ void bind_sweep(py::module_& m) {
     m.def(
         "write_sweep_results",
         [](const SweepSpec& spec, const py::dict& result, const std::string& csv_path, const std::string& json_path) {
-            // Back from the dicts to SweepResults, so the files are the bytes `vde sweep` writes.
             std::vector<SweepResult> results;
-            for (const py::handle& h : result["points"]) {
-                const py::dict p = py::reinterpret_borrow<py::dict>(h);
-                SweepResult r;
-                r.index = p["point"].cast<int>();
-                const py::dict values = p["values"].cast<py::dict>();
-                for (const SweepParameter& param : spec.parameters) r.values.push_back(values[py::str(param.key)].cast<double>());
-                r.ok = p["ok"].cast<bool>();
-                r.error = p["error"].cast<std::string>();
-                for (const auto& [name, value] : p["metrics"].cast<py::dict>())
-                    r.metrics.push_back({name.cast<std::string>(), value.cast<double>()});
-                results.push_back(std::move(r));
-            }
+            for (const py::handle& h : result["points"]) results.push_back(result_from_dict(spec, h));
             auto write = [&](const std::string& path, auto&& writer) {
                 std::ofstream out(path, std::ios::binary | std::ios::trunc);
                 writer(out, spec, results);
@@ -123,6 +127,27 @@ void bind_sweep(py::module_& m) {
         },
         py::arg("spec"), py::kw_only(), py::arg("jobs") = 1, py::arg("journal") = "",
         "Runs every point on `jobs` threads; a journal file keeps finished points so a stopped sweep resumes");
+
+    // The journal, for a runner that is not run_sweep (the Dask one): the finished points it
+    // holds, and a writer that appends each point as its result arrives.
+    m.def(
+        "read_sweep_journal",
+        [](const SweepSpec& spec, const std::string& path) {
+            py::list out;
+            for (const std::optional<SweepResult>& r : sweep::read_journal(path, sweep_points(spec)))
+                if (r) out.append(result_dict(spec, *r));
+            return out;
+        },
+        py::arg("spec"), py::arg("path"),
+        "The points a sweep journal holds, in point order (none if the file does not exist); FileError when "
+        "it is another sweep's");
+    py::class_<sweep::JournalWriter>(m, "SweepJournal", "Appends finished points to a sweep journal (docs/sweeps.md)")
+        .def(py::init<const std::string&>(), py::arg("path"))
+        .def(
+            "append", [](sweep::JournalWriter& w, const SweepSpec& spec, const py::dict& point) {
+                w.append(result_from_dict(spec, point));
+            },
+            py::arg("spec"), py::arg("point"), "Writes one point's dict and flushes it to the file");
 }
 
 } // namespace vde::python

@@ -27,6 +27,7 @@ from ._vde import (  # noqa: F401  (the compiled module's API, re-exported)
     load_sweep,
     load_vehicle,
     load_world,
+    read_sweep_journal,
     maneuvers,
     run_maneuver,
     run_scenario,

@@ -69,6 +69,8 @@ struct SweepArgs {
     std::string out;     // results CSV (the JSON beside it); empty: <sweep file stem>.csv
     bool fresh = false;  // forget the journal and run every point again
     bool quiet = false;
+    std::string dask;    // a Dask scheduler's address: run there, through python3 -m vde (empty: here)
+    int chunk_size = 0;  // points per Dask task; 0: the Python runner's default
 };
 int sweep_command(const SweepArgs& args);
 

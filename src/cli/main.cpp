@@ -88,8 +88,13 @@ int run_tool(int argc, char** argv) {
     CLI::App* sweep_cmd = app.add_subcommand(
         "sweep", "Run a maneuver or scenario over a grid or random sample of parameters (docs/sweeps.md)");
     sweep_cmd->add_option("sweep", sweep.sweep, "Sweep file")->required();
-    sweep_cmd->add_option("--jobs,-j", sweep.jobs, "Worker threads (default: one per hardware thread)")
+    CLI::Option* sweep_jobs = sweep_cmd->add_option("--jobs,-j", sweep.jobs, "Worker threads (default: one per hardware thread)")
         ->check(CLI::Range(1, 1024));
+    CLI::Option* sweep_dask = sweep_cmd->add_option("--dask", sweep.dask, "Run on the Dask cluster at this scheduler address (tcp://host:8786)")
+        ->excludes(sweep_jobs);
+    sweep_cmd->add_option("--chunk-size", sweep.chunk_size, "Points per Dask task (default: four tasks per worker)")
+        ->check(CLI::Range(1, 1000000))
+        ->needs(sweep_dask);
     sweep_cmd->add_option("--out", sweep.out, "Results CSV; the JSON goes beside it (default: <sweep file name>.csv here)");
     sweep_cmd->add_flag("--fresh", sweep.fresh, "Run every point again instead of resuming from the journal");
     sweep_cmd->add_flag("--quiet,-q", sweep.quiet, "No progress on stderr");

@@ -1,6 +1,7 @@
-// vde sweep: runs a sweep file's points on several threads (docs/sweeps.md), with progress and
-// an ETA on stderr; the results go to a CSV and a JSON file, and every finished point to a
-// journal beside them, so a stopped sweep picks up where it was.
+// vde sweep: runs a sweep file's points on several threads (docs/sweeps.md), with a progress bar
+// and an ETA on stderr; the results go to a CSV and a JSON file, and every finished point to a
+// journal beside them, so a stopped sweep picks up where it was. With --dask the points run on a
+// Dask cluster instead, through the Python package's runner (the same files and journal).
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -8,11 +9,13 @@
 #include <iostream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <unistd.h>
 
 #include "commands.hpp"
 #include "output_guard.hpp"
+#include "python_handoff.hpp"
 #include "vde/errors.hpp"
 #include "vde/sweep.hpp"
 
@@ -26,6 +29,13 @@ std::string clock_text(double s) {
     if (t >= 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
     else std::snprintf(buf, sizeof buf, "%ld:%02ld", t / 60, t % 60);
     return buf;
+}
+
+// A 20-character bar of the share done, "[#####...............]".
+std::string bar_text(int done, int total) {
+    constexpr int width = 20;
+    const int filled = total > 0 ? done * width / total : width;
+    return "[" + std::string(static_cast<std::size_t>(filled), '#') + std::string(static_cast<std::size_t>(width - filled), '.') + "]";
 }
 
 // Written beside the target and renamed over it, so a reader never sees half a results file.
@@ -44,6 +54,22 @@ void write_file(const std::string& path, Write&& write) {
     if (ec) throw FileError(path, 0, "", "cannot replace the file: " + ec.message());
 }
 
+// Dask's client is Python: `python3 -m vde sweep ... --dask ADDRESS` runs the sweep there, with
+// the same results files and journal. Returns only when Python cannot be started.
+int dask_sweep(const SweepArgs& args, const std::string& csv) {
+    const PythonPackage python = find_python_package();
+    if (!python.problem.empty()) {
+        print_error("vde sweep --dask: " + python.problem);
+        return exit_bad_input;
+    }
+    std::vector<std::string> words{"sweep", args.sweep, "--dask", args.dask, "--out", csv};
+    if (args.chunk_size > 0) words.insert(words.end(), {"--chunk-size", std::to_string(args.chunk_size)});
+    if (args.fresh) words.emplace_back("--fresh");
+    if (args.quiet) words.emplace_back("--quiet");
+    print_error("vde sweep --dask: " + exec_python_module(python, words));
+    return exit_failure;
+}
+
 } // namespace
 
 int sweep_command(const SweepArgs& args) {
@@ -59,6 +85,8 @@ int sweep_command(const SweepArgs& args) {
             return exit_bad_input;
         }
     }
+    // The sweep file and the outputs are checked here, so a mistake reads the same with --dask.
+    if (!args.dask.empty()) return dask_sweep(args, csv);
     if (args.fresh) std::filesystem::remove(journal);
     const int jobs = args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
@@ -68,9 +96,10 @@ int sweep_command(const SweepArgs& args) {
     options.journal = journal;
     if (!args.quiet) {
         options.progress = [&](const SweepProgress& p, const SweepResult& r) {
-            char buf[160];
-            std::snprintf(buf, sizeof buf, "sweep: %d/%d points (%d failed), %s elapsed, ETA %s", p.done, p.total,
-                          p.failed, clock_text(p.elapsed_s).c_str(), clock_text(p.eta_s).c_str());
+            char buf[200];
+            std::snprintf(buf, sizeof buf, "sweep: %d/%d points (%d failed) %s %s elapsed, ETA %s", p.done, p.total,
+                          p.failed, bar_text(p.done, p.total).c_str(), clock_text(p.elapsed_s).c_str(),
+                          clock_text(p.eta_s).c_str());
             if (live) std::cerr << '\r' << buf << "\033[K" << std::flush;
             else std::cerr << buf << '\n';
             if (!r.ok) std::cerr << (live ? "\n" : "") << "sweep: point " << r.index << " failed: " << r.error << '\n';

@@ -73,6 +73,24 @@ if(MODE STREQUAL "package")
       message(FATAL_ERROR "the installed Python package did not import from the prefix: '${run_output}'")
     endif()
     message(STATUS "python: ${run_output}")
+
+    # The installed `vde sweep --dask` finds the installed package beside it (bin/../PYTHON_DIR)
+    # and hands the run to it: with a dask that fails to import first on PYTHONPATH, the error is
+    # Python's about Dask, not the tool's about a missing package.
+    foreach(m dask distributed)
+      file(WRITE ${WORK}/nodask/${m}/__init__.py "raise ImportError('no ${m} (consumer test)')\n")
+    endforeach()
+    file(WRITE ${WORK}/sweep.toml "[run]\nmaneuver = \"brake\"\nmodel = \"analytic\"\nvehicle = \"${vehicle}\"\n"
+               "[[parameters]]\nkey = \"vehicle.brakes.max_torque_nm\"\nvalues = [3000]\n")
+    set(ENV{PYTHONPATH} "${WORK}/nodask")
+    execute_process(COMMAND ${prefix}/bin/vde sweep ${WORK}/sweep.toml --dask tcp://127.0.0.1:9 --out ${WORK}/sweep.csv
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    unset(ENV{PYTHONPATH})
+    string(FIND "${err}" "--dask needs Dask distributed" at)
+    if(NOT rc EQUAL 2 OR at EQUAL -1)
+      message(FATAL_ERROR "the installed vde sweep --dask did not reach the installed package (${rc}):\n${out}\n${err}")
+    endif()
+    message(STATUS "vde sweep --dask: the installed tool found the installed package")
   endif()
 
   # pkg-config: the same program compiled by hand with vde.pc's flags.
