@@ -3,7 +3,7 @@
 # imports it from the build tree; `cmake --install` puts it in VDE_PYTHON_INSTALL_DIR.
 pybind11_add_module(vde_python MODULE
   src/module.cpp src/bind_errors.cpp src/bind_files.cpp src/bind_simulation.cpp src/bind_records.cpp src/recorder.cpp
-  src/bind_bench.cpp src/bind_sweep.cpp)
+  src/bind_bench.cpp src/bind_sweep.cpp src/bind_outputs.cpp src/bind_ai.cpp)
 set_target_properties(vde_python PROPERTIES OUTPUT_NAME _vde LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/vde)
 target_link_libraries(vde_python PRIVATE vde_bench)
 # src/ for the sweep journal (src/sweep/sweep_journal.hpp): the Dask runner keeps the journal in

@@ -7,6 +7,7 @@
 
 #include "bindings.hpp"
 #include "vde/compare.hpp"
+#include "vde/files.hpp"
 #include "vde/maneuvers.hpp"
 #include "vde/scenario.hpp"
 #include "vde/validation.hpp"
@@ -104,6 +105,25 @@ void bind_bench(py::module_& m) {
         },
         py::arg("experiment"), py::arg("vehicle"), py::kw_only(), py::arg("plot_dir") = "",
         "Both models and the closed forms side by side (docs/comparison.md): {'rows': [...], 'checks', 'failures'}");
+    m.def(
+        "compare_scenario",
+        [](const Scenario& scenario, const std::optional<VehicleSettings>& vehicle,
+           const std::optional<WorldSettings>& world, const std::string& plot_dir) {
+            // As `vde compare SCENARIO.toml`: the scenario's own car and world unless others are given.
+            const VehicleSettings v = vehicle ? *vehicle : load_vehicle(scenario.vehicle_path);
+            const WorldSettings w = world ? *world : load_world(scenario.world_path);
+            CompareOptions o;
+            o.plot_dir = plot_dir;
+            std::optional<CompareReport> r;
+            {
+                py::gil_scoped_release free_python;
+                r = compare_scenario(scenario, v, w, o);
+            }
+            return compare_dict(*r);
+        },
+        py::arg("scenario"), py::kw_only(), py::arg("vehicle") = py::none(), py::arg("world") = py::none(),
+        py::arg("plot_dir") = "",
+        "A scenario played by both models, its summaries side by side (no closed forms): the dict of compare()");
     m.def(
         "validate",
         [](const std::string& targets, const std::string& model) {

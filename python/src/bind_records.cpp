@@ -1,5 +1,7 @@
 // Telemetry as NumPy arrays: Simulation.record(id, steps, every) steps and samples in C++, and
-// run_scenario plays a scenario file with its telemetry collected the same way.
+// run_scenario plays a scenario file with its telemetry collected the same way (and, with csv=,
+// written to the CSV of `vde run --out` too).
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -7,8 +9,10 @@
 
 #include "bindings.hpp"
 #include "recorder.hpp"
+#include "vde/files.hpp"
 #include "vde/scenario.hpp"
 #include "vde/simulation.hpp"
+#include "vde/telemetry.hpp"
 
 namespace py = pybind11;
 
@@ -46,6 +50,20 @@ py::dict summary_dict(const RunSummary& s) {
     return d;
 }
 
+// Every row to two sinks: the arrays and the CSV file.
+class Tee final : public TelemetrySink {
+public:
+    Tee(TelemetrySink& a, TelemetrySink& b) : a_(a), b_(b) {}
+    void write(const VehicleState& s, const DriverInputs& in) override {
+        a_.write(s, in);
+        b_.write(s, in);
+    }
+
+private:
+    TelemetrySink& a_;
+    TelemetrySink& b_;
+};
+
 } // namespace
 
 void bind_records(py::module_& m) {
@@ -69,23 +87,32 @@ void bind_records(py::module_& m) {
 
     m.def(
         "run_scenario",
-        [](const Scenario& scenario, const std::string& model, bool telemetry) {
+        [](const Scenario& scenario, const std::string& model, bool telemetry, const std::string& csv_path) {
             Recorder r;
             r.with_inputs = true;
             RunOptions o;
             o.model = parse_model(model);
+            // The file `vde run --out` writes, with a group of columns per wheel of the car.
+            std::unique_ptr<CsvTelemetryWriter> csv;
+            if (!csv_path.empty())
+                csv = std::make_unique<CsvTelemetryWriter>(csv_path, load_vehicle(scenario.vehicle_path).wheel_count());
+            std::optional<Tee> both;
+            if (csv) both.emplace(r, *csv);
+            TelemetrySink* sink = csv ? static_cast<TelemetrySink*>(&*both) : telemetry ? &r : nullptr;
             std::optional<RunSummary> s;
             {
                 py::gil_scoped_release free_python;
-                s = run_scenario(scenario, o, telemetry ? &r : nullptr);
+                s = run_scenario(scenario, o, sink);
+                if (csv) csv->close();
             }
             py::dict out;
             out["summary"] = summary_dict(*s);
             out["telemetry"] = telemetry ? py::object(r.arrays()) : py::object(py::none());
             return out;
         },
-        py::arg("scenario"), py::kw_only(), py::arg("model") = "ode", py::arg("telemetry") = true,
-        "Plays a scenario: {'summary': {...}, 'telemetry': {channel: numpy array} at its telemetry rate}");
+        py::arg("scenario"), py::kw_only(), py::arg("model") = "ode", py::arg("telemetry") = true, py::arg("csv") = "",
+        "Plays a scenario: {'summary': {...}, 'telemetry': {channel: numpy array} at its telemetry rate}; csv=PATH "
+        "also writes the telemetry CSV of `vde run --out`");
 }
 
 } // namespace vde::python

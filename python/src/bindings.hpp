@@ -11,5 +11,7 @@ void bind_simulation(pybind11::module_& m); // Simulation, inputs, state
 void bind_records(pybind11::module_& m);    // telemetry as NumPy arrays, run_scenario
 void bind_bench(pybind11::module_& m);      // maneuvers, compare, validate
 void bind_sweep(pybind11::module_& m);      // sweeps
+void bind_outputs(pybind11::module_& m);    // the terrain mesh, the telemetry CSV writer
+void bind_ai(pybind11::module_& m);         // paths, the path follower, DriverInputs (after Simulation)
 
 } // namespace vde::python

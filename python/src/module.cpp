@@ -9,4 +9,6 @@ PYBIND11_MODULE(_vde, m) {
     vde::python::bind_records(m);
     vde::python::bind_bench(m);
     vde::python::bind_sweep(m);
+    vde::python::bind_outputs(m);
+    vde::python::bind_ai(m);
 }

@@ -11,23 +11,30 @@ Every mistake in a file is a vde.FileError with .file, .line, .key and .problem.
 """
 
 from ._vde import (  # noqa: F401  (the compiled module's API, re-exported)
+    DrivePath,
+    DriverInputs,
     FileError,
+    PathFollower,
     SimulationError,
     Quat,
     Scenario,
     Simulation,
     SweepSpec,
+    TelemetryCsv,
     Vec3,
     VehicleSettings,
     VehicleState,
     WheelState,
     WorldSettings,
     compare,
+    compare_scenario,
     load_scenario,
     load_sweep,
+    load_track,
     load_vehicle,
     load_world,
     read_sweep_journal,
+    road_path,
     maneuvers,
     run_maneuver,
     run_scenario,
@@ -35,8 +42,11 @@ from ._vde import (  # noqa: F401  (the compiled module's API, re-exported)
     run_sweep_points,
     write_sweep_results,
     sweep_points,
+    terrain_mesh,
     test_track,
     validate,
+    validate_vehicle,
+    validate_world,
 )
 from .sweeps import sweep  # noqa: F401
 
