@@ -37,6 +37,21 @@ if(VDE_SOAK)
   set_tests_properties(soak PROPERTIES LABELS soak TIMEOUT 7200)
 endif()
 
+# The API reference (the vde_docs target) builds and documents the headers; a few seconds of
+# doxygen. tools/install-deps.sh installs doxygen; without it the test reports itself skipped.
+# With the consumer tests: .ci/run's sanitizer stages turn both off (the first stage ran them).
+if(VDE_PACKAGE_TESTS)
+  find_package(Doxygen QUIET)
+  if(DOXYGEN_FOUND)
+    add_test(NAME api_docs COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                                   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/api_docs.cmake)
+    set_tests_properties(api_docs PROPERTIES TIMEOUT 300 LABELS package)
+  else()
+    add_test(NAME api_docs COMMAND ${CMAKE_COMMAND} -E echo "api_docs: doxygen not found (tools/install-deps.sh installs it)")
+    set_tests_properties(api_docs PROPERTIES SKIP_REGULAR_EXPRESSION "doxygen not found" LABELS package)
+  endif()
+endif()
+
 # find_package and add_subdirectory consumers (tests/package). They install the whole build, so
 # they need the package's targets built and install rules generated.
 if(VDE_PACKAGE_TESTS AND VDE_INSTALL)
