@@ -16,12 +16,18 @@ if(VDE_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-# The threaded-simulation tests on their own, for the ThreadSanitizer stage of .ci/run: building
-# the whole suite under TSan would double that stage's time. Not part of `all` and not a ctest
-# case of its own (vde_tests runs the same tests).
-add_executable(vde_thread_tests EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/test_threaded_simulation.cpp)
+# The threaded-simulation and threaded-sweep tests on their own, for the ThreadSanitizer stage of
+# .ci/run: building the whole suite under TSan would double that stage's time. Not part of `all`
+# and not a ctest case of its own (vde_tests runs the same tests). The sweep runner's part of
+# vde_bench (sweeps and the maneuvers a point runs) is compiled in, rather than vde_bench whole:
+# the model comparison it leaves out is a third of vde_bench's build. That part adds about 60 s
+# of compiler time (30 s of the stage on two cores); the sweep tests run in 1.5 s under TSan.
+file(GLOB VDE_THREAD_TEST_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sweep/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/maneuvers/*.cpp)
+add_executable(vde_thread_tests EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/test_threaded_simulation.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_threads.cpp ${VDE_THREAD_TEST_BENCH_SOURCES})
 target_include_directories(vde_thread_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vde_thread_tests PRIVATE vde GTest::gtest GTest::gtest_main)
+target_link_libraries(vde_thread_tests PRIVATE vde GTest::gtest GTest::gtest_main tomlplusplus::tomlplusplus Threads::Threads)
 target_compile_definitions(vde_thread_tests PRIVATE VDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                     VDE_BINARY_DIR="${PROJECT_BINARY_DIR}")
 vde_warnings(vde_thread_tests)
