@@ -55,7 +55,8 @@ TEST(SweepCli, OneAndTwoJobsWriteTheSameResults) {
     const std::string sweep = write_sweep(dir);
     const CliRun one = vde_sweep(dir, "\"" + sweep + "\" --jobs 1 --out \"" + dir.file("one.csv") + "\"");
     ASSERT_EQ(one.status, 0) << one.err;
-    EXPECT_NE(one.err.find("sweep: 3/3 points (0 failed)"), std::string::npos) << one.err;
+    EXPECT_NE(one.err.find("sweep: 3/3 points (0 failed) [####################]"), std::string::npos) << one.err;
+    EXPECT_NE(one.err.find("sweep: 1/3 points (0 failed) [######..............]"), std::string::npos) << one.err;
     EXPECT_NE(one.err.find("ETA"), std::string::npos) << one.err;
     EXPECT_NE(one.out.find("3 points (0 resumed, 0 failed)"), std::string::npos) << one.out;
     const CliRun two = vde_sweep(dir, "\"" + sweep + "\" -j 2 -q --out \"" + dir.file("two.csv") + "\"");
