@@ -53,7 +53,15 @@ void bind_simulation(py::module_& m) {
         .def_readonly("in_contact", &WheelState::in_contact)
         .def_readonly("surface", &WheelState::surface)
         .def_property_readonly("surface_class",
-                               [](const WheelState& w) { return std::string(surface_class_name(w.surface_class)); });
+                               [](const WheelState& w) { return std::string(surface_class_name(w.surface_class)); })
+        .def_readonly("toe_offset_rad", &WheelState::toe_offset_rad)
+        .def_readonly("camber_offset_rad", &WheelState::camber_offset_rad)
+        .def_readonly("steering_broken", &WheelState::steering_broken)
+        .def_readonly("tyre_flat", &WheelState::tyre_flat);
+
+    py::class_<CrushState>(m, "CrushState", "One crush zone's damage (vde/vehicle_state.hpp)")
+        .def_readonly("deepest_m", &CrushState::deepest_m)
+        .def_readonly("residual_m", &CrushState::residual_m);
 
     py::class_<VehicleState>(m, "VehicleState", "One car after a step, SI units (vde/vehicle_state.hpp)")
         .def_readonly("time_s", &VehicleState::time_s)
@@ -73,7 +81,10 @@ void bind_simulation(py::module_& m) {
         .def_readonly("gear", &VehicleState::gear)
         .def_readonly("clutch_engagement", &VehicleState::clutch_engagement)
         .def_readonly("wheels", &VehicleState::wheels)
-        .def_readonly("distance_m", &VehicleState::distance_m);
+        .def_readonly("distance_m", &VehicleState::distance_m)
+        .def_readonly("crush", &VehicleState::crush)
+        .def_readonly("engine_limp", &VehicleState::engine_limp)
+        .def_readonly("engine_seized", &VehicleState::engine_seized);
 
     py::class_<Simulation>(m, "Simulation", "One world, any number of cars, a fixed step (vde/simulation.hpp)")
         .def(py::init([](const WorldSettings& world, const std::string& model, double step_s, const std::string& solver,
@@ -106,6 +117,7 @@ void bind_simulation(py::module_& m) {
             py::arg("forward_speed_m_s") = 0.0)
         .def("set_velocity", &Simulation::set_velocity, py::arg("id"), py::arg("forward_speed_m_s"))
         .def("reset", &Simulation::reset, py::arg("id"))
+        .def("repair", &Simulation::repair, py::arg("id"), "Undoes a car's crash damage where it stands")
         .def("contains", &Simulation::contains, py::arg("id"))
         .def(
             "set_inputs",

@@ -70,3 +70,25 @@ def test_overrides_change_the_car_through_the_files_checks(root):
     with pytest.raises(vde.FileError) as e:
         corvette(root, **{"body.curb_mass_kg": -1.0})
     assert e.value.key == "body.curb_mass_kg"
+
+
+def test_a_head_on_crash_crushes_both_fronts_and_repair_undoes_it(root):
+    # Two Corvettes meet nose to nose at 28 km/h each: each front zone crushes about as a
+    # barrier impact at 28 km/h (0.20 m, tests/test_car_crush.cpp); repair mends both.
+    sim = vde.Simulation(vde.load_world(str(root / "worlds/plane.toml")))
+    v = corvette(root)
+    a = sim.add_vehicle(v, x=-20.0)
+    b = sim.add_vehicle(v, x=20.0, yaw_rad=math.pi)
+    sim.step(250)
+    sim.teleport(a, -1.97, 0.0, forward_speed_m_s=28 / 3.6)
+    sim.teleport(b, 1.97, 0.0, yaw_rad=math.pi, forward_speed_m_s=28 / 3.6)
+    sim.step(500)
+    for car in (a, b):
+        s = sim.state(car)
+        assert len(s.crush) == 3
+        assert s.crush[0].deepest_m == pytest.approx(0.20, abs=0.02)
+        assert s.crush[0].residual_m > 0.15
+        assert not s.engine_seized and not s.wheels[0].tyre_flat
+    sim.repair(a)
+    assert sim.state(a).crush[0].residual_m == 0.0
+    assert sim.state(b).crush[0].residual_m > 0.15
