@@ -13,6 +13,7 @@
 #include <string>
 
 #include "support/fixtures.hpp"
+#include "support/file_errors.hpp"
 #include "support/temp_dir.hpp"
 #include "vde/errors.hpp"
 
@@ -400,16 +401,7 @@ void expect_file_error(const std::string& table, const std::string& key, const s
     const test::TempDir dir;
     std::ifstream in(test::repo_path("vehicles/dallara_f3.toml"));
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string path = dir.write("f3_damage.toml", text + "\n[damage]\n" + table);
-    try {
-        load_vehicle(path);
-        FAIL() << "no error for " << table;
-    } catch (const FileError& e) {
-        EXPECT_EQ(e.file(), path);
-        EXPECT_EQ(e.key(), key) << e.what();
-        EXPECT_GT(e.line(), 0) << e.what();
-        EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-    }
+    test::expect_vehicle_file_error(dir.write("f3_damage.toml", text + "\n[damage]\n" + table), key, part);
 }
 
 TEST(Damage, BadDamageTablesNameTheFileLineAndKey) {

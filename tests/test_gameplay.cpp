@@ -13,6 +13,7 @@
 
 #include "core/vehicle_core.hpp"
 #include "support/fixtures.hpp"
+#include "support/file_errors.hpp"
 #include "support/temp_dir.hpp"
 #include "vde/errors.hpp"
 
@@ -31,16 +32,7 @@ std::string f3_with(const test::TempDir& dir, const std::string& table) {
 
 void expect_file_error(const std::string& table, const std::string& key, const std::string& part) {
     const test::TempDir dir;
-    const std::string path = f3_with(dir, table);
-    try {
-        load_vehicle(path);
-        FAIL() << "no error for " << table;
-    } catch (const FileError& e) {
-        EXPECT_EQ(e.file(), path);
-        EXPECT_EQ(e.key(), key) << e.what();
-        EXPECT_GT(e.line(), 0) << e.what();
-        EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-    }
+    test::expect_vehicle_file_error(f3_with(dir, table), key, part);
 }
 
 // Engine speed and torque after 0.5 s at full throttle in 4th, placed rolling at 50 m/s (downforce

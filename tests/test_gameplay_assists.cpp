@@ -14,6 +14,7 @@
 
 #include "core/vehicle_core.hpp"
 #include "support/fixtures.hpp"
+#include "support/file_errors.hpp"
 #include "support/temp_dir.hpp"
 #include "vde/errors.hpp"
 
@@ -37,16 +38,7 @@ std::string cartoon_with(const test::TempDir& dir, const std::string& table, con
 
 void expect_file_error(const std::string& table, const std::string& key, const std::string& part) {
     const test::TempDir dir;
-    const std::string path = cartoon_with(dir, table);
-    try {
-        load_vehicle(path);
-        FAIL() << "no error for " << table;
-    } catch (const FileError& e) {
-        EXPECT_EQ(e.file(), path);
-        EXPECT_EQ(e.key(), key) << e.what();
-        EXPECT_GT(e.line(), 0) << e.what();
-        EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-    }
+    test::expect_vehicle_file_error(cartoon_with(dir, table), key, part);
 }
 
 // The body's axes in the world from the state's quaternion (vehicle frame to world).
