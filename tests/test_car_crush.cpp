@@ -124,5 +124,41 @@ TEST(CarCrush, ASideImpactLosesTheEnergyBothZonesAbsorbAndConservesMomentum) {
     EXPECT_NEAR(lost / absorbed, 1.0, 0.05);
 }
 
+
+TEST(CarCrush, ACarPushedFromBehindMovesOffWithTheMomentumItWasGiven) {
+    // A Corvette rolls at 10 km/h into the back of a Mini standing in neutral on dry asphalt. The
+    // Mini's rear has no crush zone, so the Corvette's front zone takes the whole overlap; the
+    // tyres roll free, so the road takes little from the pair during the short push.
+    const VehicleSettings pusher = test::shipped_vehicle("corvette_c5");
+    const VehicleSettings pushed = test::shipped_vehicle("mini_cooper");
+    Simulation sim(test::plane_world(), SimulationConfig{.collision_event_impulse_n_s = 0.0});
+    const VehicleId a = sim.add_vehicle(pusher, {{-30, 0, 0}, 0.0});
+    const double mini_rear = pushed.front_axle().position_x_m + pushed.body.front_overhang_m - pushed.body.length_m;
+    const VehicleId b = sim.add_vehicle(pushed, {{20.0 - mini_rear, 0, 0}, 0.0}); // its rear face at x = 20
+    test::run_until(sim, 0.5);
+    const double nose = pusher.front_axle().position_x_m + pusher.body.front_overhang_m;
+    sim.teleport(a, {{20.0 - 0.3 - nose, 0, 0}, 0.0}, 10.0 / 3.6);
+    sim.set_inputs(a, {.gear = 0});
+    sim.set_inputs(b, {.gear = 0});
+    const double ma = pusher.body.curb_mass_kg, mb = pushed.body.curb_mass_kg;
+    const double p0 = ma * sim.state(a).velocity.x + mb * sim.state(b).velocity.x;
+    bool touched = false;
+    int quiet = 0;
+    for (int i = 0; i < 2000 && quiet < 25; ++i) {
+        sim.step();
+        bool now = false;
+        for (const CollisionEvent& e : sim.collision_events())
+            now = now || (e.other == ContactOther::vehicle && e.vehicle_part < 0 && e.other_part < 0);
+        touched = touched || now;
+        quiet = touched && !now ? quiet + 1 : 0;
+    }
+    ASSERT_TRUE(touched);
+    const double vb = sim.state(b).velocity.x, p1 = ma * sim.state(a).velocity.x + mb * vb;
+    std::printf("push from behind: momentum %.0f -> %.0f N·s, the Mini moves off at %.2f m/s\n", p0, p1, vb);
+    EXPECT_NEAR(p1 / p0, 1.0, 0.05);
+    EXPECT_GT(vb, 1.0);
+    EXPECT_GT(sim.state(a).crush[0].deepest_m, 0.0);
+}
+
 } // namespace
 } // namespace vde
