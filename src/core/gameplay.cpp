@@ -56,6 +56,27 @@ double governed_throttle(double throttle, double road_speed_m_s, double limit_m_
     return std::min(throttle, std::clamp((limit_m_s - road_speed_m_s) / governor_band_m_s, 0.0, 1.0));
 }
 
+std::span<const AssistKey> assist_keys() {
+    static constexpr AssistKey keys[] = {
+        {"steering_assist_speed_m_s", &GameplaySettings::steering_assist_speed_m_s, 0.0, 100.0,
+         "the speed of the half-way steering scale (m/s), or 0 for none"},
+        {"steering_assist_min_scale", &GameplaySettings::steering_assist_min_scale, 0.1, 1.0,
+         "a steering scale (dimensionless)"},
+        {"counter_steer_gain", &GameplaySettings::counter_steer_gain, 0.0, 2.0,
+         "a road-wheel angle per body slip angle (rad/rad)"},
+        {"stability_assist_gain_s_per_rad", &GameplaySettings::stability_assist_gain_s_per_rad, 0.0, 100.0,
+         "a brake share per yaw-rate error (s/rad)"},
+        {"drift_assist_max_slip_rad", &GameplaySettings::drift_assist_max_slip_rad, 0.0, 1.5, "a body slip angle (rad)"},
+        {"drift_assist_torque_nm_per_rad", &GameplaySettings::drift_assist_torque_nm_per_rad, 0.0, 1e7,
+         "a yaw torque per radian of slip (N·m/rad)"},
+        {"air_control_pitch_torque_nm", &GameplaySettings::air_control_pitch_torque_nm, 0.0, 1e6, "a pitch torque (N·m)"},
+        {"air_control_roll_torque_nm", &GameplaySettings::air_control_roll_torque_nm, 0.0, 1e6, "a roll torque (N·m)"},
+        {"self_righting_torque_nm", &GameplaySettings::self_righting_torque_nm, 0.0, 1e6, "a roll torque (N·m)"},
+        {"self_righting_max_speed_m_s", &GameplaySettings::self_righting_max_speed_m_s, 0.1, 30.0, "a speed (m/s)"},
+    };
+    return keys;
+}
+
 void check_gameplay(const VehicleSettings& s, const std::string& file) {
     const GameplaySettings& g = s.gameplay;
     auto range = [&](const std::string& key, double v, double lo, double hi, const char* what) {
@@ -74,19 +95,7 @@ void check_gameplay(const VehicleSettings& s, const std::string& file) {
                             std::to_string(g.axle_grip_scale.size()));
     for (double v : g.axle_grip_scale) range("axle_grip_scale", v, 0.1, 5.0, "a grip scale (dimensionless)");
     range("preset_blend", g.preset_blend, 0.0, 1.0, "a blend (0 simulation .. 1 arcade)");
-    range("steering_assist_speed_m_s", g.steering_assist_speed_m_s, 0.0, 100.0,
-          "the speed of the half-way steering scale (m/s), or 0 for none");
-    range("steering_assist_min_scale", g.steering_assist_min_scale, 0.1, 1.0, "a steering scale (dimensionless)");
-    range("counter_steer_gain", g.counter_steer_gain, 0.0, 2.0, "a road-wheel angle per body slip angle (rad/rad)");
-    range("stability_assist_gain_s_per_rad", g.stability_assist_gain_s_per_rad, 0.0, 100.0,
-          "a brake share per yaw-rate error (s/rad)");
-    range("drift_assist_max_slip_rad", g.drift_assist_max_slip_rad, 0.0, 1.5, "a body slip angle (rad)");
-    range("drift_assist_torque_nm_per_rad", g.drift_assist_torque_nm_per_rad, 0.0, 1e7,
-          "a yaw torque per radian of slip (N·m/rad)");
-    range("air_control_pitch_torque_nm", g.air_control_pitch_torque_nm, 0.0, 1e6, "a pitch torque (N·m)");
-    range("air_control_roll_torque_nm", g.air_control_roll_torque_nm, 0.0, 1e6, "a roll torque (N·m)");
-    range("self_righting_torque_nm", g.self_righting_torque_nm, 0.0, 1e6, "a roll torque (N·m)");
-    range("self_righting_max_speed_m_s", g.self_righting_max_speed_m_s, 0.1, 30.0, "a speed (m/s)");
+    for (const AssistKey& k : assist_keys()) range(k.name, g.*k.field, k.lo, k.hi, k.what);
     // The clutch is sized against the engine's peak; a stronger engine must still fit through it.
     double peak = 0.0;
     for (const TorquePoint& p : s.engine.torque_curve) peak = std::max(peak, p.torque_nm);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 
 #include "core/tyre_model.hpp"
@@ -20,6 +21,16 @@ std::unique_ptr<TyreModel> scale_grip(std::unique_ptr<TyreModel> tyre, double sc
 // below the limit, none at it, linear between; no limit (limit <= 0) lets everything through.
 inline constexpr double governor_band_m_s = 0.5;
 double governed_throttle(double throttle, double road_speed_m_s, double limit_m_s);
+
+// One assist key of [gameplay] and its range: the file reader and check_gameplay both read this
+// list, so the two cannot drift apart.
+struct AssistKey {
+    const char* name;
+    double GameplaySettings::*field;
+    double lo, hi;
+    const char* what;
+};
+std::span<const AssistKey> assist_keys();
 
 // The gameplay parameters' ranges for settings built in code (vehicle files are checked as they
 // are read): throws vde::FileError naming `file` and the dotted key.

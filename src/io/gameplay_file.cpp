@@ -3,6 +3,7 @@
 #include <string>
 
 #include "core/assist_preset.hpp"
+#include "core/gameplay.hpp"
 #include "core/stability_assist.hpp"
 
 namespace vde::io {
@@ -16,22 +17,8 @@ double preset_blend(TableReader& r) {
 
 // The assists' keys, after the preset so that each overrides it.
 void read_assists(TableReader& r, GameplaySettings& g) {
-    auto set = [&](const char* key, double& field, double lo, double hi, const char* what) {
-        if (auto v = r.optional_number(key, lo, hi, what)) field = *v;
-    };
-    set("steering_assist_speed_m_s", g.steering_assist_speed_m_s, 0.0, 100.0,
-        "the speed of the half-way steering scale (m/s), or 0 for none");
-    set("steering_assist_min_scale", g.steering_assist_min_scale, 0.1, 1.0, "a steering scale (dimensionless)");
-    set("counter_steer_gain", g.counter_steer_gain, 0.0, 2.0, "a road-wheel angle per body slip angle (rad/rad)");
-    set("stability_assist_gain_s_per_rad", g.stability_assist_gain_s_per_rad, 0.0, 100.0,
-        "a brake share per yaw-rate error (s/rad)");
-    set("drift_assist_max_slip_rad", g.drift_assist_max_slip_rad, 0.0, 1.5, "a body slip angle (rad)");
-    set("drift_assist_torque_nm_per_rad", g.drift_assist_torque_nm_per_rad, 0.0, 1e7,
-        "a yaw torque per radian of slip (N·m/rad)");
-    set("air_control_pitch_torque_nm", g.air_control_pitch_torque_nm, 0.0, 1e6, "a pitch torque (N·m)");
-    set("air_control_roll_torque_nm", g.air_control_roll_torque_nm, 0.0, 1e6, "a roll torque (N·m)");
-    set("self_righting_torque_nm", g.self_righting_torque_nm, 0.0, 1e6, "a roll torque (N·m)");
-    set("self_righting_max_speed_m_s", g.self_righting_max_speed_m_s, 0.1, 30.0, "a speed (m/s)");
+    for (const core::AssistKey& k : core::assist_keys())
+        if (auto v = r.optional_number(k.name, k.lo, k.hi, k.what)) g.*k.field = *v;
 }
 } // namespace
 

@@ -122,11 +122,8 @@ void CrushBody::apply_car_hit(CarHit& h, ContactLog& log, double step_s) {
     const double theirs = h.depth - mine;
     const double fa = a ? a->force(mine) : 0.0, fb = b ? b->force(theirs) : 0.0;
     const double f = a && b ? 0.5 * (fa + fb) : (a ? fa : fb);
-    dVector3 vm{0, 0, 0}, vo{0, 0, 0};
-    dBodyGetPointVel(chassis_, h.point.x, h.point.y, h.point.z, vm);
-    dBodyGetPointVel(h.other, h.point.x, h.point.y, h.point.z, vo);
-    const double approach = -dot(to_vec(vm) - to_vec(vo), h.normal);
-    const Vec3 force = push(f, h.point, h.normal, h.friction, h.other);
+    double approach = 0.0;
+    const Vec3 force = push(f, h.point, h.normal, h.friction, h.other, approach);
     // The lower-index car names a car-to-car event, as for rigid contacts (contact_log.cpp).
     if (tag_->id < h.other_tag.id)
         log.record_impulse(*tag_, &h.other_tag, h.point, h.normal, step_s * force, approach, h.zone, mine);
@@ -142,24 +139,22 @@ void CrushBody::apply(ContactLog& log, double step_s) {
         Hit& h = hits_[k];
         if (!h.any) continue;
         const double f = zones_[k].force(h.depth);
-        dVector3 vm{0, 0, 0}, vo{0, 0, 0};
-        dBodyGetPointVel(chassis_, h.point.x, h.point.y, h.point.z, vm);
-        if (h.other) dBodyGetPointVel(h.other, h.point.x, h.point.y, h.point.z, vo);
-        const double approach = -dot(to_vec(vm) - to_vec(vo), h.normal);
-        const Vec3 force = push(f, h.point, h.normal, h.friction, h.other);
+        double approach = 0.0;
+        const Vec3 force = push(f, h.point, h.normal, h.friction, h.other, approach);
         log.record_impulse(*tag_, h.other_is_terrain ? nullptr : &h.other_tag, h.point, h.normal, step_s * force,
                            approach, static_cast<int>(k), h.depth);
         h = Hit{};
     }
 }
 
-Vec3 CrushBody::push(double f, const Vec3& p, const Vec3& n, double mu, dBodyID other) {
+Vec3 CrushBody::push(double f, const Vec3& p, const Vec3& n, double mu, dBodyID other, double& approach_m_s) {
     // A crushing body still scrapes along what it hit: Coulomb friction μ·F against the sliding
     // velocity, eased in below slip_speed so a body at rest on it does not chatter.
     dVector3 vm{0, 0, 0}, vo{0, 0, 0};
     dBodyGetPointVel(chassis_, p.x, p.y, p.z, vm);
     if (other) dBodyGetPointVel(other, p.x, p.y, p.z, vo);
     const Vec3 rel = to_vec(vm) - to_vec(vo);
+    approach_m_s = -dot(rel, n);
     const Vec3 slide = rel - dot(rel, n) * n;
     const double speed = length(slide);
     Vec3 force = f * n;

@@ -47,8 +47,9 @@ private:
     };
     // The zone's force at a point: `normal_n` along n (into this car) and the Coulomb friction
     // it carries against the sliding there; applied to this body and, reversed, to `other`.
-    // Returns the whole force on this body, N.
-    Vec3 push(double normal_n, const Vec3& point, const Vec3& n, double friction, dBodyID other);
+    // Returns the whole force on this body, N, and sets the approach speed along n there, m/s.
+    Vec3 push(double normal_n, const Vec3& point, const Vec3& n, double friction, dBodyID other,
+              double& approach_m_s);
     // A contact with another car's body this step, kept by one of the two cars (the lower index
     // of those with zones): the deepest per pair of zones.
     struct CarHit {

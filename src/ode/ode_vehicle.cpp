@@ -625,8 +625,10 @@ void OdeVehicle::end_damage_step() {
     if (crush_)
         for (const core::CrushZone& z : crush_->zones())
             if (z.settings().side == CrushSide::front) front = z.residual_m();
-    core_->damage().end_step(front);
-    copy_damage(state_);
+    core::Damage& d = core_->damage();
+    d.end_step(front);
+    // Only a damaged car has anything new to report since update_state.
+    if (d.any()) copy_damage(state_);
 }
 
 void OdeVehicle::set_forward_speed(double speed) {
