@@ -149,6 +149,28 @@ TEST(Damage, AKerbStrikeBendsTheWheelByTheFileLaw) {
     EXPECT_NEAR(sim.state(car).wheels[1].steer_rad, 0.0, 2e-3);
 }
 
+TEST(Damage, ABentCamberSteersTheWheelByItsThrustRatio) {
+    // Camber thrust as an equivalent slip angle: a wheel leaning by γ is held at a road-wheel
+    // angle of ratio·γ (here a camber-only bend with the largest ratio the file allows).
+    VehicleSettings v = corvette_without_damage();
+    v.damage.wheel_bend_impulse_n_s = 100.0;
+    v.damage.camber_deg_per_kn_s = 5.0;
+    v.damage.max_camber_deg = 10.0;
+    v.damage.camber_thrust_ratio = 1.0;
+    Simulation sim(kerb_world(v), every_contact());
+    const VehicleId car = sim.add_vehicle(v, {{0, 0, 0}, 0.0});
+    kerb_strike(sim, car, strike_speed_m_s);
+    const double camber = sim.state(car).wheels[0].camber_offset_rad;
+    ASSERT_GT(std::abs(camber), 1.0 * deg);
+    EXPECT_EQ(sim.state(car).wheels[0].toe_offset_rad, 0.0);
+    sim.set_inputs(car, {.gear = 0});
+    to_open_ground(sim, car, 0.0);
+    test::run_until(sim, sim.time() + 0.5);
+    const double steer = sim.state(car).wheels[0].steer_rad;
+    std::printf("camber %.2f°: road-wheel angle %.3f°\n", camber / deg, steer / deg);
+    EXPECT_NEAR(steer / (v.damage.camber_thrust_ratio * camber), 1.0, 0.05);
+}
+
 // The mean curvature of the car's path, yaw rate / speed, coasting straight ahead in neutral
 // with the steering centred from 5 m/s, from 2 s to 6 s, 1/m.
 double coasting_curvature(Simulation& sim, VehicleId car) {
