@@ -5,6 +5,7 @@
 // F = w·(A + B·x) has taken w·(A·x + B·x²/2) and gives back F²/(2·w·B_r) as it unloads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -25,11 +26,12 @@ int zone_index(const VehicleSettings& v, CrushSide side) {
     return -1;
 }
 
-double loading_work(const CrushZoneSettings& z, double x) { return z.width_m * (z.a_n_per_m * x + 0.5 * z.b_n_per_m2 * x * x); }
-double peak_force(const CrushZoneSettings& z, double x) { return z.width_m * (z.a_n_per_m + z.b_n_per_m2 * x); }
-double returned(const CrushZoneSettings& z, double x) {
-    const double f = peak_force(z, x);
-    return f * f / (2.0 * z.width_m * z.rebound_b_n_per_m2);
+// w: the width over which the face met the other car, m.
+double loading_work(const CrushZoneSettings& z, double x, double w) { return w * (z.a_n_per_m * x + 0.5 * z.b_n_per_m2 * x * x); }
+double peak_force(const CrushZoneSettings& z, double x, double w) { return w * (z.a_n_per_m + z.b_n_per_m2 * x); }
+double returned(const CrushZoneSettings& z, double x, double w) {
+    const double f = peak_force(z, x, w);
+    return f * f / (2.0 * w * z.rebound_b_n_per_m2);
 }
 
 double kinetic(const VehicleState& s, double m) {
@@ -115,10 +117,16 @@ TEST(CarCrush, ASideImpactLosesTheEnergyBothZonesAbsorbAndConservesMomentum) {
     std::printf("side impact: striker front crush %.3f m, struck side crush %.3f m\n", xa, xb);
     ASSERT_GT(xa, 0.02);
     ASSERT_GT(xb, 0.02);
+    // The two faces meet over the striker's nose, which lies within the struck car's side (the
+    // side's face is the wheelbase about its middle): that is the width both zones crush over
+    // (CRASH3's damaged width), not the side's whole length.
+    const double engaged = std::min(front.width_m, side.width_m);
     // In series, one force: at the deepest point the two laws give the same force.
-    EXPECT_NEAR(peak_force(front, xa) / peak_force(side, xb), 1.0, 0.05);
+    EXPECT_NEAR(peak_force(front, xa, engaged) / peak_force(side, xb, engaged), 1.0, 0.05);
     // What the crash took is what the two zones kept: their loading work less what they gave back.
-    const double absorbed = loading_work(front, xa) - returned(front, xa) + loading_work(side, xb) - returned(side, xb);
+    const double absorbed =
+        loading_work(front, xa, engaged) - returned(front, xa, engaged) + loading_work(side, xb, engaged) -
+        returned(side, xb, engaged);
     const double lost = ke0 - kinetic(a1, ma) - kinetic(b1, mb);
     std::printf("side impact: kinetic energy lost %.0f J, zones absorbed %.0f J\n", lost, absorbed);
     EXPECT_NEAR(lost / absorbed, 1.0, 0.05);
@@ -127,8 +135,8 @@ TEST(CarCrush, ASideImpactLosesTheEnergyBothZonesAbsorbAndConservesMomentum) {
 
 TEST(CarCrush, ACarPushedFromBehindMovesOffWithTheMomentumItWasGiven) {
     // A Corvette rolls at 10 km/h into the back of a Mini standing in neutral on dry asphalt. The
-    // Mini's rear has no crush zone, so the Corvette's front zone takes the whole overlap; the
-    // tyres roll free, so the road takes little from the pair during the short push.
+    // Corvette's front and the Mini's rear zones crush in series over the Mini's narrower tail;
+    // the tyres roll free, so the road takes little from the pair during the short push.
     const VehicleSettings pusher = test::shipped_vehicle("corvette_c5");
     const VehicleSettings pushed = test::shipped_vehicle("mini_cooper");
     Simulation sim(test::plane_world(), SimulationConfig{.collision_event_impulse_n_s = 0.0});

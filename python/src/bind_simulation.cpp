@@ -102,11 +102,13 @@ void bind_simulation(py::module_& m) {
              py::arg("seed") = SimulationConfig{}.seed)
         .def(
             "add_vehicle",
-            [](Simulation& s, const VehicleSettings& v, double x, double y, double z, double yaw_rad) {
-                return s.add_vehicle(v, Pose{{x, y, z}, yaw_rad});
+            [](Simulation& s, const VehicleSettings& v, double x, double y, double z, double yaw_rad, double roll_rad) {
+                return s.add_vehicle(v, Pose{{x, y, z}, yaw_rad, roll_rad});
             },
             py::arg("vehicle"), py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("z") = 0.0, py::arg("yaw_rad") = 0.0,
-            "Places a car (z: height above the terrain) and returns its id")
+            py::arg("roll_rad") = 0.0,
+            "Places a car (z: height above the terrain; roll_rad: turned about its long axis, pi on its roof) and "
+            "returns its id")
         .def("remove_vehicle", &Simulation::remove_vehicle, py::arg("id"))
         .def(
             "teleport",

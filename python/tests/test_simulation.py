@@ -85,7 +85,7 @@ def test_a_head_on_crash_crushes_both_fronts_and_repair_undoes_it(root):
     sim.step(500)
     for car in (a, b):
         s = sim.state(car)
-        assert len(s.crush) == 3
+        assert len(s.crush) == 5  # the file's zones: front, left, right, rear, roof
         assert s.crush[0].deepest_m == pytest.approx(0.20, abs=0.02)
         assert s.crush[0].residual_m > 0.15
         assert not s.engine_seized and not s.wheels[0].tyre_flat

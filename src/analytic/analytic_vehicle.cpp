@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <utility>
 
 #include "analytic/lateral_dynamics.hpp"
@@ -62,6 +63,9 @@ AnalyticVehicle::AnalyticVehicle(const VehicleSettings& settings, const Ground& 
     : settings_(settings), ground_(&ground), gravity_(world.gravity_m_s2),
       h_(step_s), air_density_(world.air_density_kg_m3), geo_(make_car_geometry(settings_, world.gravity_m_s2)),
       core_(std::make_unique<core::VehicleCore>(settings_, step_s)), suspension_(geo_, step_s) {
+    if (pose.roll_rad != 0.0)
+        throw std::invalid_argument("vde::Simulation::add_vehicle: pose.roll_rad must be 0 for the analytic model, "
+                                    "which has no state off its wheels");
     yaw_ = pose.yaw_rad;
     double dx = 0.0, dy = 0.0;
     rotate_z(yaw_, settings_.body.cg_position_m.x, settings_.body.cg_position_m.y, dx, dy);

@@ -36,11 +36,12 @@ void ContactLog::add(dWorldID world, dJointGroupID group, const dContactGeom& ge
     record(j, geom, t1, t2);
 }
 
-void ContactLog::record(dJointID j, const dContactGeom& geom, const PartyTag* t1, const PartyTag* t2) {
+const dJointFeedback* ContactLog::record(dJointID j, const dContactGeom& geom, const PartyTag* t1, const PartyTag* t2,
+                                        int zone, double crush_m) {
     const dBodyID b1 = dGeomGetBody(geom.g1), b2 = dGeomGetBody(geom.g2);
     const bool car1 = t1 && t1->kind == ContactOther::vehicle;
     const bool car2 = t2 && t2->kind == ContactOther::vehicle;
-    if (!car1 && !car2) return;
+    if (!car1 && !car2) return nullptr;
     // The car with the lower index names a car-to-car event.
     const bool first = car1 && (!car2 || t1->id < t2->id || (t1->id == t2->id && t1->part <= t2->part));
     const PartyTag* mine = first ? t1 : t2;
@@ -62,7 +63,10 @@ void ContactLog::record(dJointID j, const dContactGeom& geom, const PartyTag* t1
     if (mb) dBodyGetPointVel(mb, geom.pos[0], geom.pos[1], geom.pos[2], vm);
     if (ob) dBodyGetPointVel(ob, geom.pos[0], geom.pos[1], geom.pos[2], vo);
     r.approach_m_s = -dot(to_vec(vm) - to_vec(vo), r.normal);
+    r.zone = zone;
+    r.crush_m = crush_m;
     records_.push_back(r);
+    return fb;
 }
 
 void ContactLog::record_impulse(const PartyTag& vehicle, const PartyTag* other, const Vec3& point,

@@ -58,8 +58,11 @@ public:
     void add(dWorldID world, dJointGroupID group, const dContactGeom& geom, const PartyTag* t1, const PartyTag* t2,
              const ContactMaterial& m1, const ContactMaterial& m2);
     // Records a contact joint made elsewhere (a car's body on the terrain, with its own
-    // contact softness); geom.g1 carries t1 and geom.g2 t2.
-    void record(dJointID joint, const dContactGeom& geom, const PartyTag* t1, const PartyTag* t2);
+    // contact softness); geom.g1 carries t1 and geom.g2 t2. zone, crush_m: a crush zone that
+    // takes the contact rigidly (a body on the terrain) and its crush so far. Returns the
+    // feedback set on the joint, null when no car takes part.
+    const dJointFeedback* record(dJointID joint, const dContactGeom& geom, const PartyTag* t1, const PartyTag* t2,
+                                 int zone = -1, double crush_m = 0.0);
     // Records a force applied outside the solver (a crush zone's) as this step's contact between
     // `vehicle` (a car part's tag) and `other`: impulse on the car's part, N·s, world frame.
     void record_impulse(const PartyTag& vehicle, const PartyTag* other, const Vec3& point, const Vec3& normal_into_car,

@@ -12,11 +12,41 @@ namespace {
 constexpr double zone_cone_cos = 0.7071;
 // Below this sliding speed a zone's friction is eased in linearly, m/s.
 constexpr double slip_speed_m_s = 0.05;
+// A terrain contact approaching slower than this is a body resting or sliding on the ground, not
+// an impact (the speed below which rigid contacts do not bounce, contact_log.cpp), m/s. Below it
+// a resting car's per-step settling would otherwise creep into its crush.
+constexpr double resting_speed_m_s = 0.1;
+// The most contacts one body-terrain collision gives (OdeVehicle::add_body_contacts).
+constexpr std::size_t max_terrain_contacts = 8;
+// The narrowest engaged width: a contact that exists has some width, and the floor keeps the
+// force finite for one that only grazes the face's edge, m. Such a hit crushes to the zone's
+// depth at once, and the rigid contact takes the rest.
+constexpr double min_engaged_width_m = 0.01;
+
+// The span of a geom along the unit line u, m: exact for a box, its bounding box's otherwise.
+void span_on(dGeomID g, const Vec3& u, double& lo, double& hi) {
+    double centre = 0.0, half = 0.0;
+    if (dGeomGetClass(g) == dBoxClass) {
+        dVector3 lengths;
+        dGeomBoxGetLengths(g, lengths);
+        const dReal* R = dGeomGetRotation(g);
+        centre = dot(to_vec(dGeomGetPosition(g)), u);
+        for (int i = 0; i < 3; ++i) half += 0.5 * lengths[i] * std::abs(u.x * R[i] + u.y * R[4 + i] + u.z * R[8 + i]);
+    } else {
+        dReal aabb[6];
+        dGeomGetAABB(g, aabb);
+        centre = 0.5 * ((aabb[0] + aabb[1]) * u.x + (aabb[2] + aabb[3]) * u.y + (aabb[4] + aabb[5]) * u.z);
+        half = 0.5 * ((aabb[1] - aabb[0]) * std::abs(u.x) + (aabb[3] - aabb[2]) * std::abs(u.y) +
+                      (aabb[5] - aabb[4]) * std::abs(u.z));
+    }
+    lo = centre - half;
+    hi = centre + half;
+}
 } // namespace
 
-CrushBody::CrushBody(const std::vector<CrushZoneSettings>& zones, dBodyID chassis, const PartyTag* tag,
-                     double mass_kg, double step_s)
-    : chassis_(chassis), tag_(tag) {
+CrushBody::CrushBody(const std::vector<CrushZoneSettings>& zones, const std::vector<ZoneFace>& faces, dBodyID chassis,
+                     const PartyTag* tag, double mass_kg, double step_s)
+    : faces_(faces), chassis_(chassis), tag_(tag) {
     // The zone's force is explicit: a spring k on the car's mass m integrates stably while
     // sqrt(k/m)·h < 2. Past sqrt(k/m)·h = 0.7 the law's slopes are softened to k = m/(2h²): a long
     // step gives a springier crash rather than an unstable one (at 2 ms no shipped car's zone is
@@ -28,6 +58,85 @@ CrushBody::CrushBody(const std::vector<CrushZoneSettings>& zones, dBodyID chassi
         zones_.emplace_back(z);
     }
     hits_.resize(zones_.size());
+    terrain_work_.assign(zones_.size(), 0.0);
+    own_feedback_.resize(max_terrain_contacts);
+    terrain_.reserve(max_terrain_contacts);
+}
+
+bool CrushBody::face_span(std::size_t k, Vec3& across, double& lo, double& hi) const {
+    const ZoneFace& f = faces_[k];
+    if (f.across.x == 0.0 && f.across.y == 0.0 && f.across.z == 0.0) return false;
+    across = rotate(dBodyGetRotation(chassis_), f.across);
+    const double centre = dot(to_vec(dBodyGetPosition(chassis_)), across) + f.centre_m;
+    const double half = 0.5 * zones_[k].settings().width_m;
+    lo = centre - half;
+    hi = centre + half;
+    return true;
+}
+
+double CrushBody::engaged_width(std::size_t k, dGeomID other, const CrushBody* other_body, int other_zone) const {
+    const double full = zones_[k].settings().width_m;
+    Vec3 u;
+    double lo = 0.0, hi = 0.0;
+    if (!other || !face_span(k, u, lo, hi)) return full;
+    double olo = 0.0, ohi = 0.0;
+    Vec3 ou;
+    if (other_body && other_zone >= 0 &&
+        other_body->face_span(static_cast<std::size_t>(other_zone), ou, olo, ohi) && std::abs(dot(ou, u)) > zone_cone_cos) {
+        // The other car's face along the same line (a nose into a nose, or into a side).
+        if (dot(ou, u) < 0.0) {
+            const double t = olo;
+            olo = -ohi;
+            ohi = -t;
+        }
+    } else {
+        span_on(other, u, olo, ohi);
+    }
+    return std::clamp(std::min(hi, ohi) - std::max(lo, olo), min_engaged_width_m, full);
+}
+
+int CrushBody::terrain_zone(dContactGeom& geom) const {
+    const int k = zone_of(to_vec(geom.normal));
+    if (k >= 0) geom.depth -= zones_[static_cast<std::size_t>(k)].residual_m();
+    return k;
+}
+
+void CrushBody::note_terrain(int zone, const dContactGeom& geom, dJointID joint, const dJointFeedback* fb) {
+    if (terrain_.size() == max_terrain_contacts) return;
+    if (!fb) {
+        dJointFeedback* own = &own_feedback_[terrain_.size()];
+        dJointSetFeedback(joint, own);
+        fb = own;
+    }
+    TerrainTouch t;
+    t.zone = zone;
+    t.point = to_vec(geom.pos);
+    t.normal = to_vec(geom.normal); // the chassis is g1: ODE's normal pushes it, into the car
+    dVector3 v{0, 0, 0};
+    dBodyGetPointVel(chassis_, geom.pos[0], geom.pos[1], geom.pos[2], v);
+    t.approach_m_s = -dot(to_vec(v), t.normal);
+    t.feedback = fb;
+    terrain_.push_back(t);
+}
+
+void CrushBody::finish_terrain(double step_s) {
+    if (terrain_.empty()) return;
+    // An impulse J along the normal changes the kinetic energy by J·(v_before + v_after)/2 at its
+    // point; summed over the points that is the energy the rigid contact took out of the motion,
+    // which the crushing structure absorbs.
+    for (const TerrainTouch& t : terrain_) {
+        if (t.approach_m_s < resting_speed_m_s) continue;
+        const double jn = step_s * dot(to_vec(t.feedback->f1), t.normal);
+        dVector3 v{0, 0, 0};
+        dBodyGetPointVel(chassis_, t.point.x, t.point.y, t.point.z, v);
+        const double after = -dot(to_vec(v), t.normal);
+        terrain_work_[static_cast<std::size_t>(t.zone)] += std::max(0.0, jn) * std::max(0.0, 0.5 * (t.approach_m_s + after));
+    }
+    terrain_.clear();
+    for (std::size_t k = 0; k < zones_.size(); ++k) {
+        zones_[k].absorb(terrain_work_[k]);
+        terrain_work_[k] = 0.0;
+    }
 }
 
 int CrushBody::zone_of(const Vec3& n_world) const {
@@ -67,7 +176,8 @@ bool CrushBody::take(dContactGeom& geom, bool body_is_g1, const PartyTag* other,
         h.depth = geom.depth;
         h.point = to_vec(geom.pos);
         h.normal = n;
-        h.other = dGeomGetBody(body_is_g1 ? geom.g2 : geom.g1);
+        h.other_geom = body_is_g1 ? geom.g2 : geom.g1;
+        h.other = dGeomGetBody(h.other_geom);
         h.other_is_terrain = other == nullptr;
         if (other) h.other_tag = *other;
         h.friction = friction;
@@ -88,12 +198,13 @@ bool CrushBody::take_car(dContactGeom& geom, bool body_is_g1, const PartyTag* ot
         geom.depth -= room;
         return false;
     }
-    const dBodyID other_id = dGeomGetBody(body_is_g1 ? geom.g2 : geom.g1);
+    const dGeomID other_geom = body_is_g1 ? geom.g2 : geom.g1;
+    const dBodyID other_id = dGeomGetBody(other_geom);
     auto it = std::find_if(car_hits_.begin(), car_hits_.end(), [&](const CarHit& h) {
         return h.zone == mine && h.other_zone == theirs && h.other == other_id;
     });
     if (it == car_hits_.end()) {
-        car_hits_.push_back({mine, theirs, other_body, other_id, *other, -1.0, {}, {}, friction});
+        car_hits_.push_back({mine, theirs, other_body, other_id, other_geom, *other, -1.0, {}, {}, friction});
         it = car_hits_.end() - 1;
     }
     if (geom.depth > it->depth) {
@@ -109,18 +220,23 @@ void CrushBody::apply_car_hit(CarHit& h, ContactLog& log, double step_s) {
     core::CrushZone* b = h.other_zone >= 0 ? &h.other_body->zones_[static_cast<std::size_t>(h.other_zone)] : nullptr;
     // In series the two zones carry one force: split the overlap where they balance. Each law is
     // non-decreasing in its own crush, so their difference is monotone in this car's share.
+    // Both faces meet over one width: the overlap of the two (or of this face and the other
+    // car's box, where that side is rigid).
+    const double w = a ? engaged_width(static_cast<std::size_t>(h.zone), h.other_geom, h.other_body, h.other_zone)
+                       : h.other_body->engaged_width(static_cast<std::size_t>(h.other_zone),
+                                                     dBodyGetFirstGeom(chassis_), nullptr, -1);
     double mine = a ? h.depth : 0.0;
     if (a && b) {
         double lo = 0.0, hi = h.depth;
         for (int k = 0; k < 50; ++k) {
             const double mid = 0.5 * (lo + hi);
-            if (a->force_at(mid) < b->force_at(h.depth - mid)) lo = mid;
+            if (a->force_at(mid, w) < b->force_at(h.depth - mid, w)) lo = mid;
             else hi = mid;
         }
         mine = 0.5 * (lo + hi);
     }
     const double theirs = h.depth - mine;
-    const double fa = a ? a->force(mine) : 0.0, fb = b ? b->force(theirs) : 0.0;
+    const double fa = a ? a->force(mine, w) : 0.0, fb = b ? b->force(theirs, w) : 0.0;
     const double f = a && b ? 0.5 * (fa + fb) : (a ? fa : fb);
     double approach = 0.0;
     const Vec3 force = push(f, h.point, h.normal, h.friction, h.other, approach);
@@ -138,7 +254,7 @@ void CrushBody::apply(ContactLog& log, double step_s) {
     for (std::size_t k = 0; k < zones_.size(); ++k) {
         Hit& h = hits_[k];
         if (!h.any) continue;
-        const double f = zones_[k].force(h.depth);
+        const double f = zones_[k].force(h.depth, engaged_width(k, h.other_geom, nullptr, -1));
         double approach = 0.0;
         const Vec3 force = push(f, h.point, h.normal, h.friction, h.other, approach);
         log.record_impulse(*tag_, h.other_is_terrain ? nullptr : &h.other_tag, h.point, h.normal, step_s * force,

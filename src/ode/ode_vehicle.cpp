@@ -99,7 +99,8 @@ OdeVehicle::OdeVehicle(const VehicleSettings& settings, const StepEnvironment& e
         ++pairs;
     }
     const double pitch = std::atan2(h_front - h_rear, L); // nose up positive
-    const double roll = pairs > 0 ? std::atan2(h_left / pairs - h_right / pairs, track / pairs) : 0.0;
+    const double roll =
+        (pairs > 0 ? std::atan2(h_left / pairs - h_right / pairs, track / pairs) : 0.0) + pose.roll_rad;
     dQuaternion qz, qy, qx, qzy, q;
     dQFromAxisAndAngle(qz, 0, 0, 1, yaw);
     dQFromAxisAndAngle(qy, 0, 1, 0, -pitch);
@@ -131,8 +132,17 @@ OdeVehicle::OdeVehicle(const VehicleSettings& settings, const StepEnvironment& e
     tags_.resize(1 + static_cast<std::size_t>(n));
     tags_[0] = {ContactOther::vehicle, index, -1};
     if (!settings_.crush_zones.empty()) {
-        crush_ = std::make_unique<CrushBody>(settings_.crush_zones, chassis_, &tags_[0], settings_.body.curb_mass_kg,
-                                             env.step_s);
+        // The front and rear faces span the body's width about its centre line, the sides the
+        // wheelbase about its middle (docs/crash.md); the roof meets the ground whole.
+        std::vector<ZoneFace> faces;
+        const double mid_x = 0.5 * (settings_.front_axle().position_x_m + settings_.rear_axle().position_x_m);
+        for (const CrushZoneSettings& z : settings_.crush_zones) {
+            if (z.side == CrushSide::front || z.side == CrushSide::rear) faces.push_back({{0, 1, 0}, -sprung_cg_m_.y});
+            else if (z.side == CrushSide::roof) faces.push_back({});
+            else faces.push_back({{1, 0, 0}, mid_x - sprung_cg_m_.x});
+        }
+        crush_ = std::make_unique<CrushBody>(settings_.crush_zones, faces, chassis_, &tags_[0],
+                                             settings_.body.curb_mass_kg, env.step_s);
         tags_[0].crush = crush_.get();
     }
     dGeomSetData(chassis_geom_, &tags_[0]);
@@ -465,9 +475,13 @@ void OdeVehicle::add_body_contacts(const StepEnvironment& env) {
         c.surface.soft_erp = contact_erp;
         c.surface.soft_cfm = contact_cfm;
         c.geom = raw[i];
+        const int zone = crush_ ? crush_->terrain_zone(c.geom) : -1;
+        if (c.geom.depth <= 0.0) continue; // the dented face has not reached the ground
         dJointID j = dJointCreateContact(env.world, env.contacts, &c);
         dJointAttach(j, chassis_, nullptr);
-        if (env.log) env.log->record(j, c.geom, &tags_[0], nullptr);
+        const double crush = zone >= 0 ? crush_->zones()[static_cast<std::size_t>(zone)].deepest_m() : 0.0;
+        const dJointFeedback* fb = env.log ? env.log->record(j, c.geom, &tags_[0], nullptr, zone, crush) : nullptr;
+        if (zone >= 0) crush_->note_terrain(zone, c.geom, j, fb);
     }
 }
 
@@ -516,6 +530,7 @@ core::BodySample OdeVehicle::body_sample() const {
 }
 
 void OdeVehicle::finish_step(const StepEnvironment& env) {
+    if (crush_) crush_->finish_terrain(env.step_s);
     for (auto& wp : wheels_) {
         Wheel& w = *wp;
         if (!w.has_contact_joint) {

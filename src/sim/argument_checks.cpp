@@ -1,6 +1,7 @@
 #include "sim/argument_checks.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -45,6 +46,7 @@ void check_pose(const Pose& p) {
     in_range("add_vehicle", "pose.position.z (height above the terrain; below 0 the wheels start inside it)",
              p.position.z, 0.0, max_start_height_m, " m");
     in_range("add_vehicle", "pose.yaw_rad", p.yaw_rad, -max_start_yaw_rad, max_start_yaw_rad, " rad");
+    in_range("add_vehicle", "pose.roll_rad", p.roll_rad, -std::numbers::pi, std::numbers::pi, " rad");
 }
 
 void check_forward_speed(double v) {

@@ -18,6 +18,9 @@ struct Quat {
 struct Pose {
     Vec3 position;    // of the vehicle-frame origin, world frame, m
     double yaw_rad = 0.0; // heading about world z, rad (only used to place a car)
+    // Turned further about the car's long axis after it is laid on the ground's slope, rad:
+    // π/2 on its left side, π on its roof (for crash and self-righting tests; the ODE car only).
+    double roll_rad = 0.0;
 };
 
 // Wheels are listed axle by axle from the front, left before right (a single wheel on the centre
