@@ -6,7 +6,9 @@
 #include <string>
 
 #include "commands.hpp"
+#include "vde/ai.hpp"
 #include "vde/files.hpp"
+#include "vde/scenario.hpp"
 #include "vde/simulation.hpp"
 
 namespace vde::cli {
@@ -75,6 +77,38 @@ double measure(const BenchArgs& args, const Case& c) {
     }
     return elapsed / static_cast<double>(steps);
 }
+// Issue 12's goal: 100 AI cars on the default world faster than real time. Traffic Corvettes in
+// both lanes of the countryside loop, evenly spaced, beside one parked car off the road. The cost
+// of a step is the difference of two runs, so that building the world is not counted. Returns
+// the wall time per step, s.
+double measure_ai_traffic(const BenchArgs& args, int cars) {
+    const WorldSettings world = load_world(args.root + "/worlds/countryside.toml");
+    const double loop = road_path(world, "loop").length_m();
+    Scenario sc;
+    sc.name = "bench traffic";
+    sc.start.position = {0.0, 150.0, 0.0}; // north of the loop, on the meadow
+    InputKeyframe parked;
+    parked.brake = 1.0;
+    sc.keyframes.push_back(parked);
+    const int per_lane = (cars + 1) / 2;
+    for (int i = 0; i < cars; ++i) {
+        ScenarioAiCar a;
+        a.vehicle_path = args.root + "/vehicles/corvette_c5.toml";
+        a.road = "loop";
+        a.lane_offset_m = i % 2 == 0 ? -2.0 : 2.0;
+        a.start_station_m = loop * static_cast<double>(i / 2) / per_lane;
+        a.speed_kmh = 50.0;
+        sc.ai_cars.push_back(a);
+    }
+    const VehicleSettings parked_car = load_vehicle(args.root + "/vehicles/mini_cooper.toml");
+    auto wall = [&](double duration_s) {
+        sc.duration_s = duration_s;
+        return run_scenario(sc, parked_car, world).wall_time_s;
+    };
+    const double short_run = 0.5, long_run = short_run + std::max(1.0, args.seconds);
+    return (wall(long_run) - wall(short_run)) / ((long_run - short_run) / sc.step_s);
+}
+
 } // namespace
 
 int bench_command(const BenchArgs& args) {
@@ -107,6 +141,14 @@ int bench_command(const BenchArgs& args) {
     for (int k = 0; k < 3; ++k) {
         hills_dantzig = std::min(hills_dantzig, measure(args, cases[1]));
         with_wood = std::min(with_wood, measure(args, cases[4]));
+    }
+    {
+        const int cars = 100;
+        const double per_step = measure_ai_traffic(args, cars), realtime = 0.002 / per_step;
+        const bool ok = realtime >= 1.0;
+        all = all && ok;
+        std::printf("%-40s %12.1f %12.1f %12.1f %7.0fx %s\n", "100 AI traffic cars, countryside loop", per_step * 1e6,
+                    per_step * 1e6 / cars, realtime, 1.0, ok ? "ok" : "MISSED");
     }
     const double extra = with_wood / hills_dantzig - 1.0;
     const bool wood_ok = extra <= 0.10;

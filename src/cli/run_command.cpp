@@ -70,6 +70,14 @@ void print_text(std::ostream& o, const Scenario& sc, const RunSummary& s, const 
         else b += "did not stop";
         line("braking", b);
     }
+    for (std::size_t i = 0; i < s.ai_cars.size(); ++i) {
+        const AiCarSummary& a = s.ai_cars[i];
+        line(("ai car " + std::to_string(i + 1)).c_str(),
+             a.vehicle_name + ": " + fixed(a.distance_m, 1) + " m, max " + fixed(a.max_speed_kmh, 1) + " km/h, final " +
+                 fixed(a.final_speed_kmh, 1) + " km/h, lane offset up to " + fixed(a.max_lane_offset_m, 2) + " m, " +
+                 std::to_string(a.car_contacts) + " car contacts");
+    }
+    if (!s.ai_cars.empty()) line("car contacts", std::to_string(s.car_contacts) + " (the scripted car)");
     if (!out_path.empty()) line("telemetry", std::to_string(s.telemetry_rows) + " rows in " + out_path);
 }
 
@@ -127,6 +135,21 @@ void print_json(std::ostream& o, const Scenario& sc, const RunSummary& s, const 
     if (out_path.empty()) j.null();
     else j.value(out_path);
     j.field("telemetry_rows", s.telemetry_rows);
+    j.field("car_contacts", s.car_contacts);
+    j.key("ai_cars");
+    j.begin_array();
+    for (const AiCarSummary& a : s.ai_cars) {
+        j.begin_object();
+        j.field("vehicle", a.vehicle_name);
+        j.field("distance_m", a.distance_m);
+        j.field("max_speed_kmh", a.max_speed_kmh);
+        j.field("final_speed_kmh", a.final_speed_kmh);
+        j.field("max_lane_offset_m", a.max_lane_offset_m);
+        xyz(j, "final_position_m", a.final_position_m);
+        j.field("car_contacts", a.car_contacts);
+        j.end_object();
+    }
+    j.end_array();
     j.end_object();
 }
 

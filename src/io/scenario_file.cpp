@@ -76,6 +76,34 @@ InputKeyframe read_keyframe(io::TableReader& r, double duration_s) {
     return k;
 }
 
+constexpr std::size_t kMaxAiCars = 256;
+
+ScenarioAiCar read_ai_car(io::TableReader& r, const std::string& scenario_path) {
+    ScenarioAiCar a;
+    a.source_line = r.line_of("vehicle");
+    a.vehicle_path = require_existing_file(r, "vehicle", scenario_path);
+    const std::string driver = r.choice("driver", {"traffic", "path", "racing"});
+    a.driver = driver == "path" ? ScenarioAiDriver::path : driver == "racing" ? ScenarioAiDriver::racing
+                                                                              : ScenarioAiDriver::traffic;
+    a.road = r.string("road");
+    if (a.road.empty()) r.fail("road", "expected the name of one of the world's [[roads]], got an empty string");
+    a.start_station_m =
+        r.optional_number("start_station_m", -1e6, 1e6, "distance along the road's centre line, m").value_or(0.0);
+    a.lane_offset_m =
+        r.optional_number("lane_offset_m", -50.0, 50.0, "lane offset, left of the centre line, m").value_or(0.0);
+    a.speed_kmh = r.optional_number("speed_kmh", 1.0, 500.0, "desired speed or speed cap, km/h").value_or(a.speed_kmh);
+    a.limit_fraction =
+        r.optional_number("limit_fraction", 0.05, 1.0, "share of the grip limit, dimensionless").value_or(a.limit_fraction);
+    if (a.driver == ScenarioAiDriver::racing && r.has("lane_offset_m"))
+        r.fail("lane_offset_m", "a racing driver drives its own racing line: expected no lane_offset_m");
+    if (a.driver == ScenarioAiDriver::racing && r.has("speed_kmh"))
+        r.fail("speed_kmh", "a racing driver's speed comes from the grip limit: expected limit_fraction instead");
+    if (a.driver == ScenarioAiDriver::traffic && r.has("limit_fraction"))
+        r.fail("limit_fraction", "a traffic driver keeps its desired speed: expected speed_kmh instead");
+    r.finish();
+    return a;
+}
+
 } // namespace
 
 SimulationConfig Scenario::simulation_config() const {
@@ -159,6 +187,12 @@ Scenario load_scenario(const std::string& path, const FileOverrides& overrides) 
                                      num(s.keyframes.back().time_s) + " s");
             s.keyframes.push_back(k);
         }
+    }
+    if (r.has("ai_cars")) {
+        std::vector<io::TableReader> cars = r.tables("ai_cars");
+        if (cars.size() > kMaxAiCars)
+            cars[kMaxAiCars].fail("vehicle", "at most " + std::to_string(kMaxAiCars) + " AI cars in a scenario");
+        for (auto& c : cars) s.ai_cars.push_back(read_ai_car(c, path));
     }
     r.finish();
     return s;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "sim/scenario_ai.hpp"
 #include "vde/files.hpp"
 #include "vde/scenario.hpp"
 
@@ -144,6 +145,7 @@ RunSummary run_scenario(const Scenario& scenario, const VehicleSettings& vehicle
     Simulation sim(world, config);
     const VehicleId car = sim.add_vehicle(vehicle, scenario.start);
     if (scenario.initial_speed_m_s != 0.0) sim.set_velocity(car, scenario.initial_speed_m_s);
+    ScenarioAiCars ai(scenario, world, sim, car, vehicle);
 
     const double step = scenario.step_s;
     const long long steps = std::max(1LL, std::llround(scenario.duration_s / step));
@@ -178,7 +180,9 @@ RunSummary run_scenario(const Scenario& scenario, const VehicleSettings& vehicle
     emit(0, st, in);
     for (long long i = 1; i <= steps; ++i) {
         sim.set_inputs(car, in);
+        ai.drive(step);
         sim.step();
+        ai.observe(summary.car_contacts);
         // The timeline is read at i * step rather than the simulation's summed clock so that a
         // keyframe at 3.6 s takes effect on the step that starts at 3.6 s, whatever rounding.
         in = inputs_at(scenario, static_cast<double>(i) * step);
@@ -187,6 +191,7 @@ RunSummary run_scenario(const Scenario& scenario, const VehicleSettings& vehicle
         emit(i, st, in);
     }
     tracker.last(st);
+    summary.ai_cars = ai.summaries();
     summary.steps = steps;
     summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return summary;

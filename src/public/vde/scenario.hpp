@@ -28,6 +28,16 @@
 //   [[keyframes]]                        # any number, times non-decreasing
 //   time_s = 0.0, throttle, brake, clutch, steering (steer_by = "angle"), steering_torque_nm
 //   (steer_by = "torque"), handbrake (numbers), gear (integer)
+//   [[ai_cars]]                          # any number (at most 256): AI cars beside the scripted one
+//   vehicle = "../vehicles/y.toml"       # relative to this file
+//   driver = "traffic"                   # "traffic" (lane keeping, IDM car following),
+//                                        # "path" (follows the road at its grip-planned speed),
+//                                        # "racing" (a racing line on a closed road)
+//   road = "loop"                        # a [[roads]] name of the world
+//   start_station_m = 0.0                # where along the road it starts, m (optional)
+//   lane_offset_m = 0.0                  # traffic, path: its lane, left of the centre line, m (optional)
+//   speed_kmh = 50.0                     # traffic: its desired speed; path: its speed cap (optional)
+//   limit_fraction = 0.6                 # path, racing: share of the grip limit it uses (optional)
 #pragma once
 
 #include <cstdint>
@@ -61,6 +71,20 @@ struct InputKeyframe {
     int source_line = 0;             // line in the scenario file, for errors found later (0 if built in code)
 };
 
+// An AI car beside the scripted one ([[ai_cars]]; docs/ai.md). It starts on its lane at
+// start_station_m, facing along the road, and is driven by its AI every step.
+enum class ScenarioAiDriver { traffic, path, racing };
+struct ScenarioAiCar {
+    std::string vehicle_path;                          // resolved against the scenario file's directory
+    ScenarioAiDriver driver = ScenarioAiDriver::traffic;
+    std::string road;                                  // a [[roads]] name of the scenario's world
+    double start_station_m = 0.0;                      // along the road's centre line, m
+    double lane_offset_m = 0.0;                        // left of the centre line positive, m
+    double speed_kmh = 50.0;                           // traffic: desired speed; path: speed cap, km/h
+    double limit_fraction = 0.6;                       // path, racing: share of the grip limit, dimensionless, (0, 1]
+    int source_line = 0; // the entry's line in the file (0 if built in code), for errors found at run time
+};
+
 struct Scenario {
     std::string name;
     std::string description;
@@ -83,6 +107,7 @@ struct Scenario {
     bool steer_by_torque = false; // [driver] steer_by = "torque": copied into every DriverInputs
     int steer_by_line = 0;        // its line in the file, for the error when the vehicle cannot (0 if absent)
     std::vector<InputKeyframe> keyframes; // times non-decreasing
+    std::vector<ScenarioAiCar> ai_cars;
 
     SimulationConfig simulation_config() const;
 };
@@ -125,6 +150,17 @@ struct RunOptions {
     double progress_interval_s = 1.0;                 // simulated time between progress calls, s
 };
 
+// What an AI car of the scenario did.
+struct AiCarSummary {
+    std::string vehicle_name;
+    double distance_m = 0.0;       // path length travelled, m
+    double max_speed_kmh = 0.0;
+    double final_speed_kmh = 0.0;  // magnitude of the CG velocity
+    double max_lane_offset_m = 0.0; // largest distance of the CG from its lane's centre line, m
+    Vec3 final_position_m;          // CG at the end, world frame
+    int car_contacts = 0;           // contacts with another car's body that began
+};
+
 struct RunSummary {
     std::string scenario_name;
     std::string vehicle_name;
@@ -165,6 +201,9 @@ struct RunSummary {
     std::optional<double> brake_start_speed_kmh;
     std::optional<double> stop_time_s;     // from brake_start_time_s to standstill, s
     std::optional<double> stop_distance_m; // travelled over that time, m
+
+    std::vector<AiCarSummary> ai_cars; // the scenario's order
+    int car_contacts = 0;              // the scripted car's contacts with another car's body that began
 };
 
 // Loads the scenario's vehicle and world, builds the Simulation, steps it for duration_s while
