@@ -53,6 +53,7 @@ public:
     }
     VehicleState state(int index) const override { return vehicle(index).state(); }
     const VehicleSettings& settings(int index) const override { return vehicle(index).settings(); }
+    void set_gameplay(int index, const GameplaySettings& g) override { vehicle(index).set_gameplay(g); }
     double terrain_height(double x, double y) const override { return ground_.height(x, y); }
     void set_gravity(const Vec3&) override {
         // The report's equations take g as a magnitude normal to the ground.

@@ -40,6 +40,11 @@ public:
     // length and inputs.
     void continue_from(const AnalyticVehicle& old);
     void step();
+    // New gameplay assists from the next step on (vde::Simulation::set_gameplay_preset).
+    void set_gameplay(const GameplaySettings& gameplay) {
+        settings_.gameplay = gameplay;
+        core_->assists_changed();
+    }
 
     const VehicleState& state() const { return state_; }
     const VehicleSettings& settings() const { return settings_; }

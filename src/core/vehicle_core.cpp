@@ -47,6 +47,14 @@ VehicleCore::VehicleCore(const VehicleSettings& settings, double step_s)
     assists_.emplace(settings, wheels_, tyres_);
 }
 
+void VehicleCore::assists_changed() {
+    const BodySample body = assists_->body();
+    assists_.emplace(*settings_, wheels_, tyres_);
+    assists_->sense(body);
+    // update() writes it only while an assist is on: switched off, nothing of the last may linger.
+    body_torque_nm_ = {};
+}
+
 AeroForces VehicleCore::aero(double air_density, const Vec3& v) {
     const double cda = settings_->aero.drag_coefficient * settings_->aero.frontal_area_m2;
     return aero_loads({air_density, cda, downforce_area_m2_, {v.x, v.y, v.z}}, downforce_n_);

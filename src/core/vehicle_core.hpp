@@ -71,6 +71,9 @@ public:
     // steer(). A model that never calls it leaves the assists seeing a car at rest, upright.
     void sense_body(const BodySample& body) { assists_->sense(body); }
     const Assists& assists() const { return *assists_; }
+    // The settings' gameplay assists changed (the owner wrote them): rebuilt from them, keeping
+    // what the body did in the last step. Their torque restarts from none, as a car's first step's.
+    void assists_changed();
     // The assists' torque on the body from the last update, body frame (x roll, y pitch, z yaw),
     // N·m; zero with them off. The model applies it to the body alone.
     const Vec3& body_torque_nm() const { return body_torque_nm_; }

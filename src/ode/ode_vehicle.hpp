@@ -60,6 +60,11 @@ public:
     void end_damage_step();
     // Undoes every crush and all damage (the repair of the API).
     void repair();
+    // New gameplay assists from the next step on (vde::Simulation::set_gameplay_preset).
+    void set_gameplay(const GameplaySettings& gameplay) {
+        settings_.gameplay = gameplay;
+        core_->assists_changed();
+    }
 
     VehicleState state() const { return state_; }
     const VehicleSettings& settings() const { return settings_; }

@@ -55,6 +55,7 @@ public:
     void step() override;
     VehicleState state(int index) const override { return vehicle(index).state(); }
     const VehicleSettings& settings(int index) const override { return vehicle(index).settings(); }
+    void set_gameplay(int index, const GameplaySettings& g) override { vehicle(index).set_gameplay(g); }
     double terrain_height(double x, double y) const override { return terrain_->height(x, y); }
     void set_gravity(const Vec3& g) override { dWorldSetGravity(world_, g.x, g.y, g.z); }
     const std::vector<CollisionEvent>& collision_events() const override { return events_; }

@@ -24,6 +24,8 @@ public:
     virtual void step() = 0; // one fixed step of SimulationConfig::step_s
     virtual VehicleState state(int index) const = 0;
     virtual const VehicleSettings& settings(int index) const = 0;
+    // New gameplay assists for a running car (already checked), from the next step on.
+    virtual void set_gameplay(int index, const GameplaySettings& gameplay) = 0;
     virtual double terrain_height(double x, double y) const = 0;
     // The gravity vector from now on, m/s² (already checked).
     virtual void set_gravity(const Vec3& gravity_m_s2) = 0;

@@ -7,6 +7,9 @@
 #include <vector>
 #include <string>
 
+#include "core/assist_preset.hpp"
+#include "core/gameplay.hpp"
+#include "core/stability_assist.hpp"
 #include "sim/argument_checks.hpp"
 #include "sim/backend.hpp"
 #include "vde/files.hpp"
@@ -158,6 +161,22 @@ double Simulation::step_size() const { return impl_->config.step_s; }
 VehicleState Simulation::state(VehicleId id) const {
     const int index = impl_->index("state", id);
     return impl_->backend->state(index);
+}
+
+void Simulation::set_gameplay_preset(VehicleId id, double blend) {
+    const int index = impl_->index("set_gameplay_preset", id);
+    if (!(blend >= 0.0 && blend <= 1.0))
+        throw std::invalid_argument("vde::Simulation::set_gameplay_preset: blend " + std::to_string(blend) +
+                                    " is out of range: expected 0 (simulation) .. 1 (arcade)");
+    VehicleSettings s = impl_->backend->settings(index);
+    // The file reader's own preset (io/gameplay_file.cpp), so a switched car is a file's car.
+    core::apply_assist_preset(s.gameplay, s.body, blend, core::reference_gravity_m_s2);
+    try {
+        core::check_gameplay(s, s.source_path.empty() ? "<code>" : s.source_path);
+    } catch (const FileError& e) {
+        throw std::invalid_argument(std::string("vde::Simulation::set_gameplay_preset: ") + e.what());
+    }
+    impl_->backend->set_gameplay(index, s.gameplay);
 }
 
 const VehicleSettings& Simulation::settings(VehicleId id) const {

@@ -135,6 +135,15 @@ public:
     // return, or one whose car was removed.
     VehicleState state(VehicleId id) const;
     const VehicleSettings& settings(VehicleId id) const;
+    // Switches a running car's assists to `preset = blend` of its [gameplay] table (0 is
+    // "simulation": every assist off; 1 is "arcade"; docs/vehicle-format.md#gameplay), worked out
+    // from its own body as the file reader does, from the next step on. Its motion, engine,
+    // gearbox and damage carry on; its power scale, limiter, downforce and grip stay. Any assist
+    // key the file gave explicitly gives way to the preset too. A car switched on the ground is
+    // from then on bit for bit one built with that preset (tests/test_gameplay_switch.cpp); in
+    // the air, air control waits its 0.05 s from the switch. blend in [0, 1], else
+    // std::invalid_argument.
+    void set_gameplay_preset(VehicleId id, double blend);
 
     // Terrain height and upward unit normal below a world point (x, y); used to place cars.
     double terrain_height(double x, double y) const;
