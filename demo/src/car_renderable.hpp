@@ -32,6 +32,9 @@ public:
         deform_body(intact_body_, car_, dents_, shown_body_);
         body_.update_vertices(shown_body_);
     }
+    const MeshData& intact_body() const { return intact_body_; } // the body mesh as loaded
+    const MeshData& shown_body() const { return dents_.empty() && shown_body_.vertices.empty() ? intact_body_ : shown_body_; }
+    std::size_t wheel_mesh_count() const { return axle_wheels_.size(); }
     void draw(MeshRenderer& r, const CarPose& pose) const {
         r.draw(body_, pose.body, 60.0f, 0.45f); // glossy paint
         for (std::size_t i = 0; i < pose.wheels.size() && i < wheel_axle_.size(); ++i)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "car_pose.hpp"
+#include "vde/ai.hpp"
 #include "vde/simulation.hpp"
 #include "vde/world_settings.hpp"
 
@@ -17,6 +18,15 @@ namespace drive {
 struct TimedCollision {
     double time_s = 0.0; // s
     vde::CollisionEvent event;
+};
+
+// An AI car sharing the world (issue 12): its settings, the AI that drives it every step and its
+// last two physics snapshots.
+struct AiCar {
+    vde::VehicleSettings settings;
+    vde::PathFollower driver;
+    vde::VehicleId id = 0;
+    CarSnapshot previous, current;
 };
 
 class CarSession {
@@ -38,11 +48,29 @@ public:
     void reset_onto_wheels();
     // Undoes the crash damage (vde::Simulation::repair) where the car stands.
     void repair();
+    // Switches the car's gameplay assists to a preset blend (0 simulation .. 1 arcade) as it
+    // drives (vde::Simulation::set_gameplay_preset): no rebuild, the car carries on.
+    void set_gameplay_preset(double blend);
     // New settings for the same car, at its present place, heading and forward speed. Throws
     // vde::FileError when the settings break the vehicle rules (the old car is kept then).
     void replace_vehicle(const vde::VehicleSettings& car, bool keep_speed = true);
     // Back to the start pose.
     void restart();
+
+    // AI cars: each placed at a station of a path (a world road), heading along it, at rest, and
+    // driven by its own PathFollower every step. A rebuild (reset, new settings) keeps each where
+    // it is, at its speed. Throws vde::FileError for settings that break the vehicle rules.
+    void add_ai_car(const vde::VehicleSettings& car, const vde::DrivePath& path, double station_m,
+                    const vde::PathFollowerSettings& settings = {});
+    void remove_ai_car(); // the last one added; none: nothing
+    std::size_t ai_count() const { return ai_.size(); }
+    const AiCar& ai_car(std::size_t k) const { return ai_[k]; }
+    CarSnapshot ai_interpolated(std::size_t k, double alpha) const {
+        return interpolate(ai_[k].previous, ai_[k].current, alpha);
+    }
+    // Where the player's car is on a path, and the station of the nearest free place at least
+    // `ahead_m` further along it: no car within `clear_m` of it.
+    double free_station(const vde::DrivePath& path, double ahead_m, double clear_m) const;
 
     const vde::VehicleSettings& vehicle() const { return car_; }
     const vde::WorldSettings& world() const { return world_; }
@@ -58,6 +86,8 @@ public:
 private:
     void build(const vde::Pose& pose, double speed_m_s);
     vde::Pose present_pose() const;
+    vde::Pose pose_of(const vde::VehicleSettings& car, const vde::VehicleState& state) const;
+    void place_ai(AiCar& ai, const vde::Pose& pose, double speed_m_s);
 
     vde::WorldSettings world_;
     vde::VehicleSettings car_;
@@ -68,6 +98,7 @@ private:
     double time_offset_s_ = 0.0; // simulated time before the latest rebuild
     CarSnapshot previous_, current_;
     std::vector<TimedCollision> frame_collisions_;
+    std::vector<AiCar> ai_;
 };
 
 } // namespace drive

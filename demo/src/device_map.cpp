@@ -38,6 +38,9 @@ const std::map<std::string, Action>& action_names() {
         {"screenshot", Action::screenshot},     {"quit", Action::quit},
         {"toggle_wireframe", Action::toggle_wireframe}, {"toggle_collision", Action::toggle_collision},
         {"toggle_debug_lines", Action::toggle_debug_lines}, {"toggle_fullscreen", Action::toggle_fullscreen},
+        {"previous_vehicle", Action::previous_vehicle}, {"toggle_preset", Action::toggle_preset},
+        {"repair_car", Action::repair_car},    {"add_ai_car", Action::add_ai_car},
+        {"remove_ai_car", Action::remove_ai_car}, {"follow_next_car", Action::follow_next_car},
     };
     return m;
 }

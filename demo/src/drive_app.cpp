@@ -8,6 +8,7 @@
 
 #include <imgui.h>
 
+#include "assist_text.hpp"
 #include "car_renderable.hpp"
 #include "damage_text.hpp"
 #include "debug_vectors.hpp"
@@ -25,6 +26,7 @@
 #include "shadow.hpp"
 #include "sky.hpp"
 #include "terrain_renderer.hpp"
+#include "vde/ai.hpp"
 #include "vde/files.hpp"
 #include "vde/terrain_mesh.hpp"
 #include "vehicle_catalogue.hpp"
@@ -61,6 +63,9 @@ DriveApp::DriveApp(const Options& o, vde::WorldSettings world, vde::VehicleSetti
         objects_ = std::make_unique<ObjectRenderer>(batches);
     }
     if (o.autopilot) autopilot_.emplace(default_course(), session_->vehicle());
+    // The AI cars drive the world's first road (the default world's is its loop).
+    if (!session_->world().roads.empty()) road_ = vde::road_path(session_->world(), session_->world().roads.front().name);
+    for (int k = 0; k < o.ai_cars; ++k) add_ai_car();
 
     cameras_.set_mode(o.camera);
     hud_.set_unit(o.unit);
@@ -84,6 +89,7 @@ DriveApp::~DriveApp() {
     devices_.reset(); // force feedback off before anything else goes
     // GL objects go before the context they live in.
     car_gfx_.reset();
+    ai_gfx_.clear();
     objects_.reset();
     shadow_.reset();
     lines_.reset();
@@ -136,12 +142,35 @@ void DriveApp::on_action(Action a) {
         session_->repair();
         set_message("car repaired");
         break;
+    case Action::toggle_preset: {
+        // Anything short of full arcade goes to arcade; arcade goes to simulation.
+        const double blend = session_->vehicle().gameplay.preset_blend >= 1.0 ? 0.0 : 1.0;
+        session_->set_gameplay_preset(blend);
+        set_message("gameplay preset: " + preset_name(blend));
+        break;
+    }
     case Action::pause: paused_ = !paused_; break;
-    case Action::next_vehicle: {
-        std::size_t i = 0;
-        for (std::size_t k = 0; k < catalogue_.size(); ++k)
-            if (catalogue_[k] == vehicle_file_) i = k;
-        choose_vehicle((i + 1) % catalogue_.size());
+    case Action::add_ai_car: add_ai_car(); break;
+    case Action::remove_ai_car:
+        if (session_->ai_count() == 0) break;
+        session_->remove_ai_car();
+        ai_gfx_.pop_back();
+        if (followed_ > session_->ai_count()) {
+            followed_ = 0;
+            cameras_.snap();
+        }
+        set_message(std::to_string(session_->ai_count()) + " AI cars");
+        break;
+    case Action::follow_next_car:
+        followed_ = (followed_ + 1) % (session_->ai_count() + 1);
+        cameras_.snap();
+        set_message(followed_ == 0 ? "camera on your car"
+                                   : "camera on AI car " + std::to_string(followed_) + ": " + followed_vehicle().name);
+        break;
+    case Action::next_vehicle:
+    case Action::previous_vehicle: {
+        const std::size_t n = catalogue_.size(), i = catalogue_index(catalogue_, vehicle_file_);
+        choose_vehicle(a == Action::next_vehicle ? (i + 1) % n : (i + n - 1) % n);
         break;
     }
     case Action::help: show_help_ = !show_help_; break;
@@ -185,12 +214,50 @@ void DriveApp::choose_vehicle(std::size_t index) {
         if (autopilot_) autopilot_.emplace(default_course(), session_->vehicle());
         cameras_.snap();
         SDL_SetWindowTitle(window_->sdl(), ("VDE drive - " + car.name).c_str());
-        set_message(meshes.warnings.empty() ? "now driving " + car.name : meshes.warnings.front());
+        set_message(meshes.warnings.empty() ? "now driving " + car.name + " (" + std::to_string(index + 1) + " of " +
+                                                  std::to_string(catalogue_.size()) + ")"
+                                            : meshes.warnings.front());
     } catch (const std::exception& e) {
         // A broken file while driving is a message, not the end of the session.
         set_message(std::string("cannot switch car: ") + e.what());
         std::cerr << "vde-drive: cannot switch car: " << e.what() << "\n";
     }
+}
+
+void DriveApp::add_ai_car() {
+    if (!road_) {
+        set_message("this world has no road for AI cars to drive");
+        return;
+    }
+    if (session_->ai_count() >= static_cast<std::size_t>(max_ai_cars)) {
+        set_message("at most " + std::to_string(max_ai_cars) + " AI cars");
+        return;
+    }
+    // The next cars of the catalogue after the player's, so a few AI cars show several kinds.
+    const std::size_t n = catalogue_.size();
+    const std::string& file = catalogue_[(catalogue_index(catalogue_, vehicle_file_) + 1 + session_->ai_count()) % n];
+    try {
+        const vde::VehicleSettings car = vde::load_vehicle(file);
+        const CarMeshes meshes = load_car_meshes(car);
+        // 20 m or more ahead of the player along the road, clear of every car by a bus's length.
+        const double station = session_->free_station(*road_, 20.0, 14.0);
+        vde::PathFollowerSettings drive;
+        drive.speed.limit_fraction = 0.5; // well inside the grip: traffic, not a race
+        session_->add_ai_car(car, *road_, station, drive);
+        ai_gfx_.push_back(std::make_unique<CarRenderable>(meshes, car));
+        set_message("AI car " + std::to_string(session_->ai_count()) + ": " + car.name + " (F: follow it)");
+    } catch (const std::exception& e) {
+        set_message(std::string("cannot add an AI car: ") + e.what());
+        std::cerr << "vde-drive: cannot add an AI car: " << e.what() << "\n";
+    }
+}
+
+const vde::VehicleSettings& DriveApp::followed_vehicle() const {
+    return followed_ == 0 ? session_->vehicle() : session_->ai_car(followed_ - 1).settings;
+}
+
+CarSnapshot DriveApp::followed_snapshot() const {
+    return followed_ == 0 ? shown_ : session_->ai_interpolated(followed_ - 1, fixed_.alpha());
 }
 
 void DriveApp::apply_tuning(const vde::VehicleSettings& settings) {
@@ -239,8 +306,8 @@ void DriveApp::advance(double frame_s) {
     hi.speed_m_s = shown_.state.forward_speed_m_s;
     hi.engine_rpm = shown_.state.engine_rpm;
     hud_.update(hi, paused_ ? 0.0 : frame_s);
-    const CarPose pose = car_pose(session_->vehicle(), shown_);
-    view_ = cameras_.update(session_->vehicle(), pose, frame_s,
+    const CarPose pose = car_pose(followed_vehicle(), followed_snapshot());
+    view_ = cameras_.update(followed_vehicle(), pose, frame_s,
                             [this](double x, double y) { return session_->terrain_height(x, y); });
     ++frame_count_;
 }
@@ -265,8 +332,15 @@ HudInputs DriveApp::hud_inputs() const {
     hi.paused = paused_;
     hi.vehicle_name = car.name;
     hi.camera_name = camera_name(cameras_.mode());
+    const std::size_t ai = session_->ai_count();
+    if (followed_ > 0)
+        hi.vehicle_name = "AI car " + std::to_string(followed_) + " of " + std::to_string(ai) + ": " + followed_vehicle().name +
+                          "   (you: " + car.name + ")";
+    else if (ai > 0)
+        hi.vehicle_name = car.name + "   " + std::to_string(ai) + " AI car" + (ai == 1 ? "" : "s") + " (F follows one)";
     hi.message = message_;
     hi.damage = damage_text(car, shown_.state);
+    hi.assists = assist_text(car.gameplay, shown_.state, inputs_);
     if (devices_) {
         for (const std::string& n : devices_->device_names()) hi.devices += (hi.devices.empty() ? "" : ", ") + n;
         hi.force_feedback = devices_->has_force_feedback();
@@ -300,6 +374,17 @@ void DriveApp::render_frame(RenderTarget& target) {
         car_gfx_->show_damage(shown_.state);
         mesh_renderer_->begin(vp, view_.eye, light_);
         car_gfx_->draw(*mesh_renderer_, pose);
+        mesh_renderer_->end();
+    }
+    for (std::size_t k = 0; k < ai_gfx_.size() && k < session_->ai_count(); ++k) {
+        const vde::VehicleSettings& ai = session_->ai_car(k).settings;
+        const CarSnapshot s = session_->ai_interpolated(k, fixed_.alpha());
+        const CarPose p = car_pose(ai, s);
+        if (!wireframe_)
+            shadow_->draw(vp, ai, p, light_, [this](double x, double y) { return session_->terrain_height(x, y); });
+        ai_gfx_[k]->show_damage(s.state);
+        mesh_renderer_->begin(vp, view_.eye, light_);
+        ai_gfx_[k]->draw(*mesh_renderer_, p);
         mesh_renderer_->end();
     }
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
@@ -342,6 +427,8 @@ void DriveApp::write_report(RenderTarget& target) {
     f.unit = hud_.unit();
     f.gear = gear_label(inputs_.gear <= 0 ? inputs_.gear : shown_.state.gear, inputs_.automatic);
     if (autopilot_) f.autopilot_progress_m = autopilot_->progress_m();
+    f.ai_cars = static_cast<int>(session_->ai_count());
+    f.followed = followed_ == 0 ? "player" : "ai " + std::to_string(followed_);
     write_frame_report(options_.report, f, session_->vehicle());
 }
 

@@ -68,10 +68,19 @@ public:
     const M4& view_proj() const { return last_view_proj_; } // of the last drawn frame
     const ObjectRenderer& objects() const { return *objects_; }
     const std::vector<std::string>& object_warnings() const { return object_warnings_; }
+    const std::vector<std::string>& catalogue() const { return catalogue_; } // the cars V cycles through
+    const std::string& vehicle_file() const { return vehicle_file_; }
+    const CarRenderable& car_graphics() const { return *car_gfx_; }
+    std::size_t followed() const { return followed_; } // 0: the player's car; k: AI car k
+    const CarRenderable& ai_graphics(std::size_t k) const { return *ai_gfx_[k]; }
 
 private:
     void on_action(Action a);
     void choose_vehicle(std::size_t index);
+    void add_ai_car();
+    // The car the camera follows (followed_: 0 the player's, k AI car k): its settings and snapshot.
+    const vde::VehicleSettings& followed_vehicle() const;
+    CarSnapshot followed_snapshot() const;
     void apply_tuning(const vde::VehicleSettings& settings);
     void set_message(std::string m);
     void save_screenshot(RenderTarget& target, const std::string& path);
@@ -85,6 +94,9 @@ private:
     std::unique_ptr<MeshRenderer> mesh_renderer_;
     std::unique_ptr<LineRenderer> lines_;
     std::unique_ptr<CarRenderable> car_gfx_;
+    std::vector<std::unique_ptr<CarRenderable>> ai_gfx_; // one per AI car, in the session's order
+    std::optional<vde::DrivePath> road_; // the world's first road, which the AI cars drive
+    std::size_t followed_ = 0;
     std::unique_ptr<BlobShadow> shadow_;
     std::unique_ptr<ObjectRenderer> objects_;
     std::vector<std::string> object_warnings_; // mesh objects that cannot be drawn

@@ -24,6 +24,7 @@ void write_frame_report(const std::string& path, const FrameFacts& f, const vde:
         << "image_width = " << f.width << "\nimage_height = " << f.height << "\n"
         << "vehicle_file = " << f.vehicle_file << "\nvehicle_name = " << f.vehicle_name << "\n"
         << "world_file = " << f.world_file << "\ncamera = " << f.camera << "\n"
+        << "ai_cars = " << f.ai_cars << "\nfollowed = " << (f.followed.empty() ? "player" : f.followed) << "\n"
         << "speed_m_s = " << s.forward_speed_m_s << "\n"
         << "speed_kmh = " << std::abs(s.forward_speed_m_s) * 3.6 << "\n"
         << "engine_rpm = " << s.engine_rpm << "\ngear = " << f.gear << "\n"

@@ -23,6 +23,8 @@ struct FrameFacts {
     SpeedUnit unit = SpeedUnit::kmh;
     std::string gear;
     double autopilot_progress_m = -1.0;
+    int ai_cars = 0;
+    std::string followed; // the car the camera follows: "player" or "ai K"
 };
 
 // Throws std::runtime_error when the file cannot be written.

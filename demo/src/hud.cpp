@@ -124,7 +124,8 @@ HudLayout Hud::draw(ImDrawList* l, ImFont* f, ImFont* big, const HudInputs& in, 
     // Top left: frame time first, because it is what tells whether the machine keeps up. A dark
     // strip behind keeps the text readable against a bright sky.
     const float line_h = 21.0f;
-    const int lines = 2 + (in.devices.empty() ? 0 : 1) + (in.damage.empty() ? 0 : 1) + (in.message.empty() ? 0 : 1);
+    const int lines = 2 + (in.devices.empty() ? 0 : 1) + (in.assists.empty() ? 0 : 1) + (in.damage.empty() ? 0 : 1) +
+                      (in.message.empty() ? 0 : 1);
     l->AddRectFilled({0, 0}, {std::min(w, 720.0f), 14.0f + lines * line_h}, IM_COL32(0, 0, 0, 110));
     std::snprintf(buf, sizeof buf, "frame %.1f ms (%.0f fps)   physics %d x %.0f ms", in.frame_ms,
                   in.frame_ms > 0 ? 1000.0 / in.frame_ms : 0.0, in.physics_steps, in.step_ms);
@@ -147,6 +148,10 @@ HudLayout Hud::draw(ImDrawList* l, ImFont* f, ImFont* big, const HudInputs& in, 
             out.clip_w = size.x + 8;
             out.clip_h = size.y + 2;
         }
+        y += line_h;
+    }
+    if (!in.assists.empty()) {
+        l->AddText(f, 17.0f, {12, y}, IM_COL32(140, 220, 255, 255), in.assists.c_str());
         y += line_h;
     }
     if (!in.damage.empty()) {

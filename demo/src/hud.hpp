@@ -33,6 +33,7 @@ struct HudInputs {
     std::string camera_name;
     std::string message;        // a transient note (car changed, settings applied, an error)
     std::string damage;         // the crash damage line (damage_text.hpp), empty when intact
+    std::string assists;        // the gameplay preset and assists line (assist_text.hpp), empty: not shown
     std::string devices;        // gamepads and wheels being read, comma-separated
     bool force_feedback = false; // a wheel's motor is playing the steering torque
     bool force_clipping = false; // ... and the torque asks for more than the motor has

@@ -13,8 +13,11 @@ const std::vector<KeyHelp>& key_help() {
         {"G", "automatic / manual gearbox"},
         {"R", "reset the car onto its wheels"},
         {"K", "repair the crash damage"},
+        {"X", "gameplay preset: arcade <-> simulation (the HUD lists the assists)"},
         {"P", "pause"},
-        {"V, 1-9", "next car, choose a car"},
+        {"N / Shift+N", "add / remove an AI car on the road (--ai-cars N)"},
+        {"F", "camera follows the next car: yours, then each AI car"},
+        {"V / Shift+V, 1-9", "next / previous car, choose a car (every file in vehicles/ but trailers)"},
         {"F1", "this key list"},
         {"F2 F3 F4 F5 F6", "camera: chase, hood, wheel, side, orbit (drag, wheel)"},
         {"F7 / F8", "wireframe / collision shapes"},
@@ -58,8 +61,11 @@ std::optional<Action> Keyboard::handle(const SDL_Event& e) {
     case SDL_SCANCODE_G: return Action::toggle_gearbox;
     case SDL_SCANCODE_R: return Action::reset_car;
     case SDL_SCANCODE_K: return Action::repair_car;
+    case SDL_SCANCODE_X: return Action::toggle_preset;
+    case SDL_SCANCODE_N: return (e.key.keysym.mod & KMOD_SHIFT) ? Action::remove_ai_car : Action::add_ai_car;
+    case SDL_SCANCODE_F: return Action::follow_next_car;
     case SDL_SCANCODE_P: return Action::pause;
-    case SDL_SCANCODE_V: return Action::next_vehicle;
+    case SDL_SCANCODE_V: return (e.key.keysym.mod & KMOD_SHIFT) ? Action::previous_vehicle : Action::next_vehicle;
     case SDL_SCANCODE_F1: return Action::help;
     case SDL_SCANCODE_F2: return Action::camera_chase;
     case SDL_SCANCODE_F3: return Action::camera_hood;

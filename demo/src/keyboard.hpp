@@ -20,8 +20,13 @@ enum class Action {
     toggle_gearbox,   // automatic <-> manual
     reset_car,        // back onto its wheels where it is
     repair_car,       // K: undo the crash damage where it stands
+    toggle_preset,    // X: the gameplay preset, arcade <-> simulation
+    add_ai_car,       // N
+    remove_ai_car,    // Shift+N
+    follow_next_car,  // F: the camera follows the next car (the player's, then each AI car)
     pause,
     next_vehicle,
+    previous_vehicle, // Shift+V
     choose_vehicle_1, // number keys choose a car directly
     choose_vehicle_2,
     choose_vehicle_3,

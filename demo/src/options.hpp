@@ -25,6 +25,7 @@ struct Options {
     std::string device_map; // --device-map: a wheel's mapping file (docs/input.md); else shipped maps by name
     bool no_devices = false; // --no-devices: keyboard only (headless runs never read devices)
     double start_x_m = 0.0, start_y_m = 0.0, start_yaw_deg = 90.0; // the origin, facing north
+    int ai_cars = 0; // --ai-cars: AI cars on the world's first road (issue 12)
 
     bool headless() const { return !screenshot.empty(); }
 };
@@ -32,6 +33,9 @@ struct Options {
 // The fixed frame time of a headless run: every frame is 1/60 s of simulated time, whatever
 // the machine's speed, so a run's picture is the same on every machine.
 inline constexpr double headless_frame_s = 1.0 / 60.0;
+
+// The most AI cars the demo puts on the road: past it the frame time on a modest machine suffers.
+inline constexpr int max_ai_cars = 16;
 
 // Parses argv. Returns the exit code to stop with (0 after --help, 2 for bad arguments), or
 // nothing to go on. Relative default paths are looked up in the working directory and then in

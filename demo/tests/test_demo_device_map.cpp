@@ -81,7 +81,8 @@ TEST(DeviceMapFile, EveryDemoKeyButTheCarNumbersCanBeAButton) {
     const char* names[] = {"shift_up", "shift_down", "toggle_gearbox", "reset_car", "pause", "next_vehicle", "help",
                            "camera_chase", "camera_hood", "camera_wheel", "camera_side", "camera_orbit",
                            "toggle_wireframe", "toggle_collision", "toggle_debug_lines", "toggle_tuning",
-                           "toggle_units", "toggle_fullscreen", "screenshot", "quit"};
+                           "toggle_units", "toggle_fullscreen", "screenshot", "quit", "previous_vehicle",
+                           "toggle_preset", "repair_car"};
     std::string text = "[device]\n[axes.steering]\nindex = 0\n[buttons]\n";
     int b = 0;
     for (const char* n : names) text += std::string(n) + " = " + std::to_string(b++) + "\n";

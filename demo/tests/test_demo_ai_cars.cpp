@@ -1,0 +1,149 @@
+// AI cars in vde-drive (issue 12): --ai-cars N puts N cars on the world's road, each driven by its
+// own vde::PathFollower every physics step and drawn with its own meshes; N and Shift+N add and
+// remove one; F moves the camera to the next car and the HUD names the car it shows. On the
+// default world (worlds/countryside.toml, its road loop), on a private Xvfb (Mesa llvmpipe).
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "car_meshes.hpp"
+#include "car_renderable.hpp"
+#include "drive_app.hpp"
+#include "frame_report.hpp"
+#include "render_target.hpp"
+#include "support/image.hpp"
+#include "support/run.hpp"
+#include "support/xvfb.hpp"
+#include "vde/ai.hpp"
+#include "vde/files.hpp"
+#include "vehicle_catalogue.hpp"
+
+using namespace drive;
+
+namespace {
+
+constexpr int width = 480, height = 270;
+const std::string world_file = VDE_SOURCE_DIR "/worlds/countryside.toml";
+
+double up_z(const vde::Quat& q) { return 1.0 - 2.0 * (q.x * q.x + q.y * q.y); }
+
+class DemoAiCars : public ::testing::Test {
+protected:
+    void SetUp() override {
+        xvfb_ = std::make_unique<demo_test::Xvfb>();
+        Options o;
+        o.vehicle = VDE_SOURCE_DIR "/vehicles/corvette_c5.toml";
+        o.world = world_file;
+        o.width = width;
+        o.height = height;
+        o.ai_cars = 3;
+        o.screenshot = "unused.png"; // headless: no devices
+        vde::VehicleSettings car = vde::load_vehicle(o.vehicle);
+        const CarMeshes meshes = load_car_meshes(car);
+        app_ = std::make_unique<DriveApp>(o, vde::load_world(o.world), std::move(car), meshes);
+    }
+    void TearDown() override {
+        app_.reset();
+        xvfb_.reset();
+    }
+    void tap(SDL_Scancode sc, Uint16 mod = 0) {
+        for (bool down : {true, false}) {
+            SDL_Event e{};
+            e.type = down ? SDL_KEYDOWN : SDL_KEYUP;
+            e.key.state = down ? SDL_PRESSED : SDL_RELEASED;
+            e.key.keysym.scancode = sc;
+            e.key.keysym.sym = SDL_GetKeyFromScancode(sc);
+            e.key.keysym.mod = mod;
+            app_->handle_event(e);
+        }
+    }
+    void frames(int n) {
+        for (int i = 0; i < n; ++i) app_->advance(1.0 / 60.0);
+    }
+    std::unique_ptr<demo_test::Xvfb> xvfb_;
+    std::unique_ptr<DriveApp> app_;
+};
+
+} // namespace
+
+TEST_F(DemoAiCars, EachAiCarDrivesTheRoadLoopWithItsOwnMeshes) {
+    const CarSession& session = app_->session();
+    ASSERT_EQ(session.ai_count(), 3u) << app_->message();
+    const vde::DrivePath road = vde::road_path(session.world(), session.world().roads.front().name);
+    // The next three vehicles of the catalogue after the player's Corvette.
+    const std::vector<std::string>& list = app_->catalogue();
+    const std::size_t me = catalogue_index(list, app_->vehicle_file());
+    for (std::size_t k = 0; k < 3; ++k) {
+        const vde::VehicleSettings expected = vde::load_vehicle(list[(me + 1 + k) % list.size()]);
+        EXPECT_EQ(session.ai_car(k).settings.name, expected.name);
+        EXPECT_EQ(app_->ai_graphics(k).intact_body().vertices.size(), load_car_meshes(expected).body.vertices.size());
+    }
+    frames(10 * 60);
+    for (std::size_t k = 0; k < 3; ++k) {
+        const vde::VehicleState& s = session.ai_car(k).current.state;
+        const vde::PathLocation at = road.locate({s.position.x, s.position.y});
+        std::printf("[measured] AI car %zu (%s): %.0f m driven in 10 s, at %.1f km/h, %.2f m off the centre line\n", k + 1,
+                    session.ai_car(k).settings.name.c_str(), s.distance_m, s.forward_speed_m_s * 3.6, at.offset_m);
+        EXPECT_GT(s.distance_m, 40.0) << k;
+        EXPECT_LT(std::abs(at.offset_m), 0.5 * road.width_m() + 1.0) << k; // on the paved road
+        EXPECT_GT(up_z(s.orientation), 0.95) << k;
+    }
+    // The player's car stood still all along: nobody drove it.
+    EXPECT_LT(session.current().state.distance_m, 0.5);
+}
+
+TEST_F(DemoAiCars, FMovesTheCameraFromCarToCarAndTheHudSaysWhichNAndShiftNAddAndRemove) {
+    frames(3 * 60);
+    EXPECT_EQ(app_->followed(), 0u);
+    EXPECT_NE(app_->hud_inputs().vehicle_name.find("3 AI cars"), std::string::npos) << app_->hud_inputs().vehicle_name;
+    for (std::size_t k = 1; k <= 3; ++k) {
+        tap(SDL_SCANCODE_F);
+        frames(30); // the chase camera settles behind it
+        ASSERT_EQ(app_->followed(), k);
+        const AiCar& ai = app_->session().ai_car(k - 1);
+        EXPECT_EQ(app_->hud_inputs().vehicle_name.rfind("AI car " + std::to_string(k) + " of 3: " + ai.settings.name, 0), 0u)
+            << app_->hud_inputs().vehicle_name;
+        // The camera looks at that car: its CG lands in the middle third of the picture.
+        RenderTarget target(width, height);
+        app_->render_frame(target);
+        const vde::Vec3 cg = ai.current.state.position;
+        float px = 0, py = 0;
+        ASSERT_TRUE(project_to_pixels(app_->view_proj(), {float(cg.x), float(cg.y), float(cg.z)}, width, height, px, py));
+        EXPECT_NEAR(px, 0.5 * width, width / 6.0) << k;
+        EXPECT_NEAR(py, 0.5 * height, height / 3.0) << k;
+    }
+    tap(SDL_SCANCODE_F);
+    EXPECT_EQ(app_->followed(), 0u); // back to the player's car
+    // A reset of the player's car rebuilds the simulation: the AI cars go on where they were.
+    const vde::Vec3 was = app_->session().ai_car(0).current.state.position;
+    const double speed = app_->session().ai_car(0).current.state.forward_speed_m_s;
+    tap(SDL_SCANCODE_R);
+    EXPECT_EQ(app_->session().ai_count(), 3u);
+    EXPECT_NEAR(app_->session().ai_car(0).current.state.position.x, was.x, 0.5);
+    EXPECT_NEAR(app_->session().ai_car(0).current.state.position.y, was.y, 0.5);
+    EXPECT_NEAR(app_->session().ai_car(0).current.state.forward_speed_m_s, speed, 0.5);
+    tap(SDL_SCANCODE_N);
+    EXPECT_EQ(app_->session().ai_count(), 4u) << app_->message();
+    frames(60);
+    tap(SDL_SCANCODE_F, 0);
+    tap(SDL_SCANCODE_N, KMOD_LSHIFT);
+    tap(SDL_SCANCODE_N, KMOD_LSHIFT);
+    EXPECT_EQ(app_->session().ai_count(), 2u);
+    EXPECT_LE(app_->followed(), 2u);
+}
+
+TEST(DemoAiCarsRun, VdeDriveWithAiCarsRunsHeadlessAndReportsThem) {
+    demo_test::Xvfb xvfb;
+    const std::string dir = demo_test::scratch_dir("ai_run");
+    const demo_test::RunResult r = demo_test::run(demo_test::drive_exe() + " --ai-cars 2 --frames 120 --size 320x180 --screenshot " +
+                                                  dir + "/shot.png --report " + dir + "/shot.txt");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(dir + "/shot.png"));
+    const auto report = demo_test::load_report(dir + "/shot.txt");
+    EXPECT_EQ(demo_test::number(report, "ai_cars"), 2.0);
+    EXPECT_EQ(report.at("followed"), "player");
+    // Too many is refused before any window opens.
+    EXPECT_EQ(demo_test::run(demo_test::drive_exe() + " --ai-cars 99 --frames 1 --screenshot " + dir + "/x.png").exit_code, 2);
+}
