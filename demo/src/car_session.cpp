@@ -47,7 +47,7 @@ void CarSession::add_ai_car(const vde::VehicleSettings& car, const vde::DrivePat
                             const vde::PathFollowerSettings& settings) {
     vde::validate_vehicle(car, config_.step_s);
     const vde::PlanePoint p = path.point_at(station);
-    ai_.push_back({car, vde::PathFollower(path, car, world_, settings), 0, {}, {}});
+    ai_.push_back({car, vde::PathFollower(path, car, world_, settings), 0, {}, {}, {}});
     // The previous simulation time goes on: this car's clock starts from the session's.
     place_ai(ai_.back(), {{p.x_m, p.y_m, 0.0}, path.heading_at(station)}, 0.0);
 }
@@ -76,7 +76,10 @@ double CarSession::free_station(const vde::DrivePath& path, double ahead_m, doub
 
 void CarSession::step(const vde::DriverInputs& inputs) {
     sim_->set_inputs(id_, inputs);
-    for (AiCar& a : ai_) sim_->set_inputs(a.id, a.driver.drive(a.current.state, config_.step_s));
+    for (AiCar& a : ai_) {
+        a.inputs = a.driver.drive(a.current.state, config_.step_s);
+        sim_->set_inputs(a.id, a.inputs);
+    }
     sim_->step();
     for (const vde::CollisionEvent& e : sim_->collision_events())
         frame_collisions_.push_back({sim_->time() + time_offset_s_, e});

@@ -27,6 +27,7 @@ struct AiCar {
     vde::PathFollower driver;
     vde::VehicleId id = 0;
     CarSnapshot previous, current;
+    vde::DriverInputs inputs; // what the AI asked for in the last step (the engine sound reads them)
 };
 
 class CarSession {

@@ -72,15 +72,15 @@ public:
     const std::string& vehicle_file() const { return vehicle_file_; }
     const CarRenderable& car_graphics() const { return *car_gfx_; }
     std::size_t followed() const { return followed_; } // 0: the player's car; k: AI car k
+    // The car the camera follows: its settings and the snapshot the frame shows.
+    const vde::VehicleSettings& followed_vehicle() const;
+    CarSnapshot followed_snapshot() const;
     const CarRenderable& ai_graphics(std::size_t k) const { return *ai_gfx_[k]; }
 
 private:
     void on_action(Action a);
     void choose_vehicle(std::size_t index);
     void add_ai_car();
-    // The car the camera follows (followed_: 0 the player's, k AI car k): its settings and snapshot.
-    const vde::VehicleSettings& followed_vehicle() const;
-    CarSnapshot followed_snapshot() const;
     void apply_tuning(const vde::VehicleSettings& settings);
     void set_message(std::string m);
     void save_screenshot(RenderTarget& target, const std::string& path);

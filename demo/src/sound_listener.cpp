@@ -1,5 +1,7 @@
 #include "sound_listener.hpp"
 
+#include <algorithm>
+
 #include <SDL2/SDL.h>
 
 #include "car_session.hpp"
@@ -35,6 +37,20 @@ void SoundListener::follow_car_changes() {
     car_ = std::make_unique<vde::audio::VehicleAudio>(device_, settings_);
 }
 
+void SoundListener::follow_ai_cars() {
+    const CarSession& session = app_->session();
+    ai_.resize(std::min(ai_.size(), session.ai_count())); // removed cars fall silent
+    for (std::size_t k = 0; k < session.ai_count(); ++k) {
+        const vde::VehicleSettings& now = session.ai_car(k).settings;
+        if (k < ai_.size() && same_engine(now, *ai_[k].settings)) continue;
+        AiVoice v;
+        v.settings = std::make_unique<vde::VehicleSettings>(now);
+        v.audio = std::make_unique<vde::audio::VehicleAudio>(device_, *v.settings);
+        if (k < ai_.size()) ai_[k] = std::move(v);
+        else ai_.push_back(std::move(v));
+    }
+}
+
 void SoundListener::read_keys() {
     const Uint8* keys = SDL_GetKeyboardState(nullptr);
     car_->horn(keys[SDL_SCANCODE_H] != 0);
@@ -50,16 +66,19 @@ void SoundListener::read_keys() {
 
 void SoundListener::update(const vde::VehicleState& state, const vde::DriverInputs& inputs, double /*dt_s*/) {
     follow_car_changes();
+    follow_ai_cars();
     read_keys();
-    // The listener rides with the car: the demo has one car and its cameras stay within a few
-    // metres of it, inside the full-level distance, so only other cars would hear a difference.
-    // When DriveApp passes its CameraView to listeners, set the listener from the camera eye.
+    // The listener rides with the car the camera follows (the cameras stay within a few metres
+    // of it, inside the full-level distance), so the other cars are heard from where they are.
+    const vde::VehicleState heard = app_->followed_snapshot().state;
     vde::audio::Listener l;
-    l.position = state.position;
-    l.velocity = state.velocity;
-    l.forward = forward_of(state.orientation);
+    l.position = heard.position;
+    l.velocity = heard.velocity;
+    l.forward = forward_of(heard.orientation);
     device_.set_listener(l);
     car_->update(state, inputs);
+    for (std::size_t k = 0; k < ai_.size(); ++k)
+        ai_[k].audio->update(app_->session().ai_car(k).current.state, app_->session().ai_car(k).inputs);
     for (const TimedCollision& c : app_->session().frame_collisions())
         if (const auto impact = impact_trigger_.consider(c.event, c.time_s)) impacts_.play(*impact);
 }

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "audio/audio_device.hpp"
 #include "audio/impact_sound.hpp"
@@ -28,15 +29,24 @@ public:
     void update(const vde::VehicleState& state, const vde::DriverInputs& inputs, double dt_s) override;
 
     vde::audio::AudioDevice& device() { return device_; }
+    // The AI cars' engines (issue 12), one voice per car, in the session's order.
+    std::size_t ai_voices() const { return ai_.size(); }
+    const vde::audio::VehicleAudio& ai_voice(std::size_t k) const { return *ai_[k].audio; }
 
 private:
     void follow_car_changes();
+    void follow_ai_cars();
     void read_keys();
 
     const DriveApp* app_;
     vde::audio::AudioDevice device_;
     vde::VehicleSettings settings_; // a copy: VehicleAudio keeps a reference to its settings
     std::unique_ptr<vde::audio::VehicleAudio> car_;
+    struct AiVoice {
+        std::unique_ptr<vde::VehicleSettings> settings; // held apart: VehicleAudio keeps a reference
+        std::unique_ptr<vde::audio::VehicleAudio> audio;
+    };
+    std::vector<AiVoice> ai_;
     vde::audio::ImpactTrigger impact_trigger_;
     vde::audio::ImpactSounds impacts_{device_};
     bool mute_held_ = false, up_held_ = false, down_held_ = false; // for press edges

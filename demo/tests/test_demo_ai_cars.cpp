@@ -13,6 +13,7 @@
 #include "drive_app.hpp"
 #include "frame_report.hpp"
 #include "render_target.hpp"
+#include "sound_listener.hpp"
 #include "support/image.hpp"
 #include "support/run.hpp"
 #include "support/xvfb.hpp"
@@ -132,6 +133,27 @@ TEST_F(DemoAiCars, FMovesTheCameraFromCarToCarAndTheHudSaysWhichNAndShiftNAddAnd
     tap(SDL_SCANCODE_N, KMOD_LSHIFT);
     EXPECT_EQ(app_->session().ai_count(), 2u);
     EXPECT_LE(app_->followed(), 2u);
+}
+
+// Each AI car has its own engine voice, fed its state and the AI's pedals (3D engine sound,
+// issue 6); a removed car's voice goes with it. Without an audio device the voices map their
+// inputs all the same, which is what is checked.
+TEST_F(DemoAiCars, EachAiCarHasItsOwnEngineVoice) {
+    SoundListener sound(*app_);
+    for (int i = 0; i < 4 * 60; ++i) {
+        app_->advance(1.0 / 60.0);
+        sound.update(app_->session().current().state, app_->inputs(), 1.0 / 60.0);
+    }
+    ASSERT_EQ(sound.ai_voices(), 3u);
+    for (std::size_t k = 0; k < 3; ++k) {
+        const AiCar& ai = app_->session().ai_car(k);
+        EXPECT_DOUBLE_EQ(sound.ai_voice(k).last_inputs().engine.rpm, ai.current.state.engine_rpm) << k;
+        EXPECT_GT(ai.current.state.engine_rpm, 0.0) << k;
+        EXPECT_NEAR(sound.ai_voice(k).last_inputs().speed_m_s, ai.current.state.forward_speed_m_s, 0.5) << k;
+    }
+    tap(SDL_SCANCODE_N, KMOD_LSHIFT);
+    sound.update(app_->session().current().state, app_->inputs(), 1.0 / 60.0);
+    EXPECT_EQ(sound.ai_voices(), 2u);
 }
 
 TEST(DemoAiCarsRun, VdeDriveWithAiCarsRunsHeadlessAndReportsThem) {
