@@ -376,7 +376,7 @@ void DriveApp::render_frame(RenderTarget& target) {
         car_gfx_->draw(*mesh_renderer_, pose);
         mesh_renderer_->end();
     }
-    for (std::size_t k = 0; k < ai_gfx_.size() && k < session_->ai_count(); ++k) {
+    for (std::size_t k = 0; !options_.hide_car && k < ai_gfx_.size() && k < session_->ai_count(); ++k) {
         const vde::VehicleSettings& ai = session_->ai_car(k).settings;
         const CarSnapshot s = session_->ai_interpolated(k, fixed_.alpha());
         const CarPose p = car_pose(ai, s);

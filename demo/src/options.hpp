@@ -20,7 +20,7 @@ struct Options {
     bool fullscreen = false;
     CameraMode camera = CameraMode::chase;
     SpeedUnit unit = SpeedUnit::kmh;
-    bool hide_car = false; // draw the world without the car (tests compare the two pictures)
+    bool hide_car = false; // draw the world without the cars, AI cars too (tests compare the two pictures)
     bool debug_lines = false, collision_shapes = false, wireframe = false, tuning = false, key_help = false;
     std::string device_map; // --device-map: a wheel's mapping file (docs/input.md); else shipped maps by name
     bool no_devices = false; // --no-devices: keyboard only (headless runs never read devices)

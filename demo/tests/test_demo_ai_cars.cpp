@@ -2,6 +2,8 @@
 // own vde::PathFollower every physics step and drawn with its own meshes; N and Shift+N add and
 // remove one; F moves the camera to the next car and the HUD names the car it shows. On the
 // default world (worlds/countryside.toml, its road loop), on a private Xvfb (Mesa llvmpipe).
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -9,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "car_meshes.hpp"
+#include "car_pose.hpp"
 #include "car_renderable.hpp"
 #include "drive_app.hpp"
 #include "frame_report.hpp"
@@ -30,36 +33,43 @@ const std::string world_file = VDE_SOURCE_DIR "/worlds/countryside.toml";
 
 double up_z(const vde::Quat& q) { return 1.0 - 2.0 * (q.x * q.x + q.y * q.y); }
 
+std::unique_ptr<DriveApp> make_app(bool hide_cars) {
+    Options o;
+    o.vehicle = VDE_SOURCE_DIR "/vehicles/corvette_c5.toml";
+    o.world = world_file;
+    o.width = width;
+    o.height = height;
+    o.ai_cars = 3;
+    o.hide_car = hide_cars;
+    o.screenshot = "unused.png"; // headless: no devices
+    vde::VehicleSettings car = vde::load_vehicle(o.vehicle);
+    const CarMeshes meshes = load_car_meshes(car);
+    return std::make_unique<DriveApp>(o, vde::load_world(o.world), std::move(car), meshes);
+}
+
+void tap_key(DriveApp& app, SDL_Scancode sc, Uint16 mod = 0) {
+    for (bool down : {true, false}) {
+        SDL_Event e{};
+        e.type = down ? SDL_KEYDOWN : SDL_KEYUP;
+        e.key.state = down ? SDL_PRESSED : SDL_RELEASED;
+        e.key.keysym.scancode = sc;
+        e.key.keysym.sym = SDL_GetKeyFromScancode(sc);
+        e.key.keysym.mod = mod;
+        app.handle_event(e);
+    }
+}
+
 class DemoAiCars : public ::testing::Test {
 protected:
     void SetUp() override {
         xvfb_ = std::make_unique<demo_test::Xvfb>();
-        Options o;
-        o.vehicle = VDE_SOURCE_DIR "/vehicles/corvette_c5.toml";
-        o.world = world_file;
-        o.width = width;
-        o.height = height;
-        o.ai_cars = 3;
-        o.screenshot = "unused.png"; // headless: no devices
-        vde::VehicleSettings car = vde::load_vehicle(o.vehicle);
-        const CarMeshes meshes = load_car_meshes(car);
-        app_ = std::make_unique<DriveApp>(o, vde::load_world(o.world), std::move(car), meshes);
+        app_ = make_app(false);
     }
     void TearDown() override {
         app_.reset();
         xvfb_.reset();
     }
-    void tap(SDL_Scancode sc, Uint16 mod = 0) {
-        for (bool down : {true, false}) {
-            SDL_Event e{};
-            e.type = down ? SDL_KEYDOWN : SDL_KEYUP;
-            e.key.state = down ? SDL_PRESSED : SDL_RELEASED;
-            e.key.keysym.scancode = sc;
-            e.key.keysym.sym = SDL_GetKeyFromScancode(sc);
-            e.key.keysym.mod = mod;
-            app_->handle_event(e);
-        }
-    }
+    void tap(SDL_Scancode sc, Uint16 mod = 0) { tap_key(*app_, sc, mod); }
     void frames(int n) {
         for (int i = 0; i < n; ++i) app_->advance(1.0 / 60.0);
     }
@@ -133,6 +143,62 @@ TEST_F(DemoAiCars, FMovesTheCameraFromCarToCarAndTheHudSaysWhichNAndShiftNAddAnd
     tap(SDL_SCANCODE_N, KMOD_LSHIFT);
     EXPECT_EQ(app_->session().ai_count(), 2u);
     EXPECT_LE(app_->followed(), 2u);
+}
+
+// The AI car the camera follows is in the picture where its body projects: the same frame drawn
+// by a second, identical app with the cars hidden (--hide-car) differs inside that car's box, and
+// everything that differs belongs to one of the cars.
+TEST(DemoAiCarsPicture, TheFollowedAiCarIsDrawnWhereItsBodyProjects) {
+    demo_test::Xvfb xvfb;
+    std::vector<std::uint8_t> pictures[2];
+    M4 vp;
+    std::vector<std::array<float, 4>> boxes; // each car's projected body box, px
+    for (int hide = 0; hide < 2; ++hide) {
+        auto app = make_app(hide == 1);
+        for (int i = 0; i < 4 * 60; ++i) app->advance(1.0 / 60.0);
+        tap_key(*app, SDL_SCANCODE_F); // the camera on AI car 1
+        for (int i = 0; i < 60; ++i) app->advance(1.0 / 60.0);
+        RenderTarget target(width, height);
+        app->render_frame(target);
+        pictures[hide] = target.read_pixels();
+        if (hide == 1) continue;
+        vp = app->view_proj();
+        const CarSession& s = app->session();
+        for (std::size_t k = 0; k <= s.ai_count(); ++k) {
+            const vde::VehicleSettings& car = k == 0 ? s.vehicle() : s.ai_car(k - 1).settings;
+            const CarPose pose = car_pose(car, k == 0 ? s.current() : s.ai_car(k - 1).current);
+            const double front = car.front_axle().position_x_m + car.body.front_overhang_m;
+            std::array<float, 4> b{1e9f, 1e9f, -1e9f, -1e9f};
+            for (double x : {front, front - car.body.length_m})
+                for (double y : {-0.5 * car.body.width_m - 0.2, 0.5 * car.body.width_m + 0.2})
+                    for (double z : {0.0, car.body.height_m}) {
+                        float px = 0, py = 0;
+                        if (!project_to_pixels(vp, transform_point(pose.body, {float(x), float(y), float(z)}), width, height,
+                                               px, py))
+                            continue;
+                        b = {std::min(b[0], px), std::min(b[1], py), std::max(b[2], px), std::max(b[3], py)};
+                    }
+            boxes.push_back({b[0] - 6, b[1] - 6, b[2] + 6, b[3] + 6});
+        }
+    }
+    int in_followed = 0, in_some_car = 0, elsewhere = 0;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const std::size_t i = (static_cast<std::size_t>(y) * width + static_cast<std::size_t>(x)) * 4;
+            const auto& a = pictures[0];
+            const auto& b = pictures[1];
+            if (std::max({std::abs(a[i] - b[i]), std::abs(a[i + 1] - b[i + 1]), std::abs(a[i + 2] - b[i + 2])}) < 40) continue;
+            auto in = [&](const std::array<float, 4>& r) { return x >= r[0] && x <= r[2] && y >= r[1] && y <= r[3]; };
+            if (in(boxes[1])) ++in_followed;
+            else if (std::any_of(boxes.begin(), boxes.end(), in)) ++in_some_car;
+            else ++elsewhere;
+        }
+    const float area = (boxes[1][2] - boxes[1][0]) * (boxes[1][3] - boxes[1][1]);
+    std::printf("[measured] AI car 1 followed: %d of its box's %.0f pixels are car, %d more in other cars' boxes, %d "
+                "elsewhere\n",
+                in_followed, area, in_some_car, elsewhere);
+    EXPECT_GT(in_followed, 0.15 * area) << "the followed AI car is not in the picture";
+    EXPECT_LT(elsewhere, 0.02 * (in_followed + in_some_car) + 20) << "car pixels outside every car's box";
 }
 
 // Each AI car has its own engine voice, fed its state and the AI's pedals (3D engine sound,
