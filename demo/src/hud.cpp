@@ -126,7 +126,11 @@ HudLayout Hud::draw(ImDrawList* l, ImFont* f, ImFont* big, const HudInputs& in, 
     const float line_h = 21.0f;
     const int lines = 2 + (in.devices.empty() ? 0 : 1) + (in.assists.empty() ? 0 : 1) + (in.damage.empty() ? 0 : 1) +
                       (in.message.empty() ? 0 : 1);
-    l->AddRectFilled({0, 0}, {std::min(w, 720.0f), 14.0f + lines * line_h}, IM_COL32(0, 0, 0, 110));
+    // As wide as its longest line (the assists line of an arcade car is long), at least 720 px.
+    float strip_w = 720.0f;
+    for (const std::string* t : {&in.assists, &in.damage, &in.message})
+        strip_w = std::max(strip_w, 24.0f + f->CalcTextSizeA(17.0f, 1e9f, 0.0f, t->c_str()).x);
+    l->AddRectFilled({0, 0}, {std::min(w, strip_w), 14.0f + lines * line_h}, IM_COL32(0, 0, 0, 110));
     std::snprintf(buf, sizeof buf, "frame %.1f ms (%.0f fps)   physics %d x %.0f ms", in.frame_ms,
                   in.frame_ms > 0 ? 1000.0 / in.frame_ms : 0.0, in.physics_steps, in.step_ms);
     l->AddText(f, 17.0f, {12, 10}, white, buf);
