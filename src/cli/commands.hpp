@@ -40,6 +40,7 @@ struct ManeuverArgs {
     double skidpad_diameter_m = 91.44; // the skidpad's circle, m
     double skidpad_max_g = 1.6;        // where the skidpad's ramp ends, g
     double barrier_speed_kmh = 56.0;   // the barrier's impact speed, km/h
+    std::string trailer; // snaking: the trailer's vehicle file
     bool json = false;
     bool quiet = false;
 };

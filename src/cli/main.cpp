@@ -46,7 +46,7 @@ int run_tool(int argc, char** argv) {
 
     ManeuverArgs maneuver;
     CLI::App* maneuver_cmd = app.add_subcommand("maneuver", "Run a standard maneuver (docs/maneuvers.md) and print its metrics");
-    maneuver_cmd->add_option("name", maneuver.name, "accel, topspeed, brake, skidpad, coastdown, stepsteer, lanechange, tilttable, jturn or barrier")
+    maneuver_cmd->add_option("name", maneuver.name, "accel, topspeed, brake, skidpad, coastdown, stepsteer, lanechange, tilttable, jturn, barrier or snaking")
         ->required();
     maneuver_cmd->add_option("--vehicle", maneuver.vehicle, "Vehicle file (vehicles/*.toml)")->required();
     maneuver_cmd->add_option("--world", maneuver.world, "World file (default: a flat, dry test track in ISA air)");
@@ -60,6 +60,7 @@ int run_tool(int argc, char** argv) {
     maneuver_cmd->add_option("--speed-kmh", maneuver.barrier_speed_kmh, "barrier: impact speed, km/h")
         ->check(CLI::Range(1.0, 300.0))
         ->capture_default_str();
+    maneuver_cmd->add_option("--trailer", maneuver.trailer, "snaking: the trailer's vehicle file (one with a [hitch])");
     maneuver_cmd->add_flag("--json", maneuver.json, "Print the result as one JSON object");
     maneuver_cmd->add_flag("--quiet,-q", maneuver.quiet, "No progress on stderr");
 

@@ -90,6 +90,7 @@ int maneuver_command(const ManeuverArgs& args) {
     options.skidpad_diameter_m = args.skidpad_diameter_m;
     options.skidpad_max_g = args.skidpad_max_g;
     options.barrier_speed_kmh = args.barrier_speed_kmh;
+    if (!args.trailer.empty()) options.trailer = load_vehicle(args.trailer);
     // Short maneuvers finish before a report would help; long ones report every 5 simulated s.
     options.progress_interval_s = 5.0;
     options.progress = progress_printer(args.quiet);

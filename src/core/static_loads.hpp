@@ -1,6 +1,7 @@
 // Static axle loads of a vehicle standing level at its design ride height, from its settings:
 // the lever rule on two axles, the springs on three or more (core/axle_loads.hpp solves the
-// rigid body on springs; each axle's rate is its wheels × wheel rate).
+// rigid body on springs; each axle's rate is its wheels × wheel rate). A trailer stands coupled:
+// its hitch is one more, rigid, support at the tow ball's height.
 #pragma once
 
 #include <vector>

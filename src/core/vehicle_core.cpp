@@ -15,13 +15,36 @@ WheelArray spin_inertia(const VehicleSettings& s, const std::vector<WheelInfo>& 
     for (const WheelInfo& w : wheels) inertia.push_back(s.axles[w.axle].wheel_inertia_kgm2);
     return inertia;
 }
+// A trailer's powertrain: an engine that makes no torque on one driven axle of the trailer's own,
+// only so the models have a Powertrain to read (the state's engine fields); update() never steps
+// it, so no torque reaches a wheel.
+std::unique_ptr<const VehicleSettings> trailer_placeholder(const VehicleSettings& s) {
+    if (!s.is_trailer()) return nullptr;
+    auto p = std::make_unique<VehicleSettings>(s);
+    p->engine.torque_curve = {{0.0, 0.0}, {1000.0, 0.0}};
+    p->engine.idle_rpm = 500.0;
+    p->engine.stall_rpm = 100.0;
+    p->engine.redline_rpm = 1000.0;
+    p->engine.inertia_kgm2 = 0.1;
+    p->transmission = {};
+    p->transmission.gear_ratios = {1.0};
+    p->transmission.reverse_ratio = 1.0;
+    p->transmission.final_drive_ratio = 1.0;
+    p->transmission.efficiency = 1.0;
+    p->transmission.clutch_max_torque_nm = 1.0;
+    p->transmission.launch_rpm = 700.0;
+    p->axles.front().driven = true;
+    p->axles.front().differential = {};
+    return p;
+}
 } // namespace
 
 VehicleCore::VehicleCore(const VehicleSettings& settings, double step_s)
     : settings_(&settings), wheels_(wheel_list(settings)), steering_(settings), feedback_(settings, wheels_, steering_),
       feedback_samples_(wheels_.size()), brakes_(settings, wheels_), bars_(settings, wheels_),
-      linkage_(settings, wheels_), aids_(settings),
-      powertrain_(std::make_unique<Powertrain>(settings, spin_inertia(settings, wheels_), step_s)),
+      linkage_(settings, wheels_), aids_(settings), trailer_placeholder_(trailer_placeholder(settings)),
+      powertrain_(std::make_unique<Powertrain>(trailer_placeholder_ ? *trailer_placeholder_ : settings,
+                                               spin_inertia(settings, wheels_), step_s)),
       damage_(settings, wheels_), requests_(wheels_.size()) {
     if (settings.steering.column) column_.emplace(*settings.steering.column);
     for (const WheelInfo& w : wheels_) {
@@ -35,6 +58,7 @@ VehicleCore::VehicleCore(const VehicleSettings& settings, double step_s)
     slip_.assign(n, 0.0);
     travel_.assign(n, 0.0);
     scratch_.assign(n, 0.0);
+    no_drive_.assign(n, 0.0);
     brake_.assign(n, 0.0);
     fx_.assign(n, 0.0);
     fy_.assign(n, 0.0);
@@ -112,7 +136,7 @@ const std::vector<WheelRequest>& VehicleCore::update(double dt_s, const DriverIn
     in.throttle *= aids_.throttle_scale(dt_s, slip_, powertrain_->torque_share());
     in.throttle = std::min(in.throttle, damage_.throttle_cap());
     powertrain_->set_seized(damage_.engine_seized());
-    const WheelArray& drive = powertrain_->step(dt_s, in, omega_, car_accel_m_s2);
+    const WheelArray& drive = trailer_placeholder_ ? no_drive_ : powertrain_->step(dt_s, in, omega_, car_accel_m_s2);
     brakes_.torques(inputs.brake, inputs.handbrake, aids_.brake_scale(dt_s, slip_), brake_);
     if (assists_->stability_active() || assists_->torque_active()) {
         for (std::size_t i = 0; i < wheels_.size(); ++i) {

@@ -116,11 +116,15 @@ private:
     AntiRollBars bars_;
     SuspensionLinkage linkage_;
     DriverAids aids_;
+    // A trailer has no engine: its powertrain is built over a placeholder (vehicle_core.cpp) so
+    // the car models can read one, and is never stepped.
+    std::unique_ptr<const VehicleSettings> trailer_placeholder_;
     std::unique_ptr<Powertrain> powertrain_;
     Damage damage_;
     std::vector<WheelRequest> requests_;
     // Scratch arrays for the per-step calls, sized once.
     WheelArray omega_, slip_, travel_, scratch_, brake_, fx_, fy_, linkage_n_;
+    WheelArray no_drive_; // a trailer's drive torques: all 0
     std::vector<double> downforce_area_m2_, downforce_n_;
     std::optional<Assists> assists_; // after the tyres, which the stability assist reads
     double intended_steer_rad_ = 0.0; // the driver's front road-wheel angle before counter-steer help, rad

@@ -313,6 +313,7 @@ void check_transmission(const Locator& at, const TransmissionSettings& t, const 
 // Every driven axle is one leaf of the driveline tree, every inter-axle differential one inner
 // node, and exactly one node (the root) is fed by the gearbox.
 void check_driveline(const Locator& at, const VehicleSettings& s) {
+    if (s.is_trailer()) return; // check_towing: no axle of a trailer is driven
     std::map<std::string, int> uses; // name -> how many differentials name it as a branch
     std::vector<std::string> driven;
     for (std::size_t k = 0; k < s.axles.size(); ++k) {
@@ -442,8 +443,59 @@ void check_column(const Locator& at, const SteeringColumnSettings& c, double loc
     check(at, p + "assist", c.assist, closed(0, 0.95), "power-assist share of the rack torque");
 }
 
+// A trailer (docs/vehicle-format.md#towing): no axle driven or steered, brakes only with a
+// [brakes] table, no tow ball of its own, and a coupling head ahead of its axles on the centre
+// line, low enough to meet a tow ball.
+void check_towing(const Locator& at, const VehicleSettings& s) {
+    const Vec3& h = s.hitch->position_m;
+    const std::string key = "hitch.position_m";
+    if (!(h.x >= 0.3 && h.x <= 15.0))
+        at.fail(key, "x = " + fmt(h.x) + " m: expected the coupling head 0.3 to 15 m ahead of the first axle "
+                                         "(a hitch behind the axles would carry no nose weight)");
+    if (!(std::abs(h.y) <= 0.05))
+        at.fail(key, "y = " + fmt(h.y) + " m: expected the coupling head on the centre line (|y| <= 0.05 m)");
+    if (!(h.z > 0.0 && h.z <= std::min(2.0, s.body.height_m)))
+        at.fail(key, "z = " + fmt(h.z) + " m: expected a height above the ground, at most 2 m and the body height");
+    if (s.tow_ball)
+        at.fail("tow_ball", "a trailer (it has a [hitch]) cannot tow: expected [tow_ball] removed");
+    bool braked = false;
+    for (std::size_t k = 0; k < s.axles.size(); ++k) {
+        const std::string p = "axles[" + std::to_string(k + 1) + "].";
+        const AxleSettings& a = s.axles[k];
+        if (a.driven)
+            at.fail(p + "driven", "a trailer has no engine: expected driven = false");
+        if (a.steered)
+            at.fail(p + "steered", "a trailer is steered by its hitch: expected steered = false");
+        if (a.braked && !(s.brakes.max_torque_nm > 0.0))
+            at.fail(p + "braked", "braked = true but the trailer has no brake torque: expected a [brakes] table "
+                                  "with max_torque_nm, or braked = false");
+        braked |= a.braked;
+    }
+    if (!braked && s.brakes.max_torque_nm > 0.0)
+        at.fail("brakes.max_torque_nm", "the trailer has a brake torque but no braked axle: expected [brakes] "
+                                        "removed, or braked = true on an axle");
+}
+
+// The tow ball sits behind the last axle on the centre line, at a height the body reaches.
+void check_tow_ball(const Locator& at, const VehicleSettings& s) {
+    const Vec3& b = s.tow_ball->position_m;
+    const std::string key = "tow_ball.position_m";
+    const double rear = s.rear_axle().position_x_m;
+    if (!(b.x <= rear - 0.1 && b.x >= rear - 10.0))
+        at.fail(key, "x = " + fmt(b.x) + " m: expected the ball 0.1 to 10 m behind the last axle (x = " + fmt(rear) +
+                         " m)");
+    if (!(std::abs(b.y) <= 0.05))
+        at.fail(key, "y = " + fmt(b.y) + " m: expected the ball on the centre line (|y| <= 0.05 m)");
+    if (!(b.z > 0.0 && b.z <= std::min(2.0, s.body.height_m)))
+        at.fail(key, "z = " + fmt(b.z) + " m: expected a height above the ground, at most 2 m and the body height");
+}
+
 void check_axles(const Locator& at, const VehicleSettings& s) {
-    if (s.axles.size() < 2 || s.axles.size() > 5)
+    // A trailer stands on its axles and its hitch; the static-loads solve counts the hitch as one
+    // more (rigid) support, so a trailer has one axle fewer than the solver's limit.
+    if (s.is_trailer() && (s.axles.empty() || s.axles.size() > 4))
+        at.fail("axles", std::to_string(s.axles.size()) + " axle(s): expected 1 to 4 [[axles]] on a trailer");
+    if (!s.is_trailer() && (s.axles.size() < 2 || s.axles.size() > 5))
         at.fail("axles", std::to_string(s.axles.size()) +
                              " axle(s): expected 2 to 5 [[axles]] (a vehicle on one axle needs a hitch to stand)");
     std::set<std::string> names;
@@ -467,11 +519,15 @@ void check_axles(const Locator& at, const VehicleSettings& s) {
             at.fail(p + "track_m", "track " + fmt(a.track_m) + " m is not narrower than the body width " +
                                        fmt(s.body.width_m) + " m: expected track_m < body.width_m");
     }
-    if (!steered) at.fail("axles[1].steered", "no axle is steered: expected steered = true on at least one axle");
-    if (!braked) at.fail("axles[1].braked", "no axle is braked: expected braked = true on at least one axle");
+    // The rule of at least one steered, driven and braked axle is a powered vehicle's; a trailer's
+    // are in check_towing.
+    if (!steered && !s.is_trailer())
+        at.fail("axles[1].steered", "no axle is steered: expected steered = true on at least one axle");
+    if (!braked && !s.is_trailer())
+        at.fail("axles[1].braked", "no axle is braked: expected braked = true on at least one axle");
     // The pedal's torque goes to the braked axles by their shares; shares that do not add up would
     // silently change the car's total brake torque.
-    if (std::abs(brake_sum - 1.0) > 1e-9)
+    if (braked && std::abs(brake_sum - 1.0) > 1e-9)
         at.fail("axles[1].brake_share", "the braked axles' brake_share values add up to " + fmt(brake_sum) +
                                             ": expected them to add up to 1");
     if (s.brakes.handbrake_torque_nm > 0.0 && !hand)
@@ -560,17 +616,25 @@ void check_rules(const VehicleSettings& s, const Locator& at, double step_s) {
     check(at, "aero.drag_coefficient", s.aero.drag_coefficient, above(0, 2), "drag coefficient Cd");
     check(at, "aero.frontal_area_m2", s.aero.frontal_area_m2, above(0, 30), "frontal area (m²)");
 
+    if (s.is_trailer()) check_towing(at, s); // before the axles: their flags are a trailer's
     check_axles(at, s);
-    check_engine(at, s.engine);
-    check_transmission(at, s.transmission, s.engine);
+    if (!s.is_trailer()) {
+        check_engine(at, s.engine);
+        check_transmission(at, s.transmission, s.engine);
+    }
+    if (s.tow_ball) check_tow_ball(at, s);
 
     const BrakeSettings& br = s.brakes;
-    check(at, "brakes.max_torque_nm", br.max_torque_nm, above(0, 1e7), "total brake torque at full pedal (N·m)");
+    // A trailer's brakes are optional (check_towing); when it has braked axles it has a torque.
+    if (!s.is_trailer() || br.max_torque_nm > 0.0)
+        check(at, "brakes.max_torque_nm", br.max_torque_nm, above(0, 1e7), "total brake torque at full pedal (N·m)");
     check(at, "brakes.handbrake_torque_nm", br.handbrake_torque_nm, closed(0, 1e7), "handbrake torque (N·m)");
 
-    check_angle(at, "steering.lock_angle", s.steering.lock_angle_rad, above(0, 80), "inner-wheel lock angle");
-    check(at, "steering.ackermann", s.steering.ackermann, closed(0, 1), "Ackermann fraction (0 parallel, 1 full)");
-    if (s.steering.column) check_column(at, *s.steering.column, s.steering.lock_angle_rad);
+    if (!s.is_trailer()) {
+        check_angle(at, "steering.lock_angle", s.steering.lock_angle_rad, above(0, 80), "inner-wheel lock angle");
+        check(at, "steering.ackermann", s.steering.ackermann, closed(0, 1), "Ackermann fraction (0 parallel, 1 full)");
+        if (s.steering.column) check_column(at, *s.steering.column, s.steering.lock_angle_rad);
+    }
 
     // Cross-field plausibility: each failure names the key most likely to be the wrong one.
     double wheels = 0.0;
@@ -580,7 +644,15 @@ void check_rules(const VehicleSettings& s, const Locator& at, double step_s) {
                                          fmt(wheels) + " kg): expected the curb mass to include the wheels and a body");
     const Vec3& cg = b.cg_position_m;
     const std::string last = "axles[" + std::to_string(s.axles.size()) + "]";
-    if (!(cg.x > s.rear_axle().position_x_m && cg.x < s.front_axle().position_x_m))
+    if (s.is_trailer()) {
+        // The trailer stands on its axles and the hitch: its CG must lie between the two, or it
+        // would lift its nose off the ball (behind the axles) or stand on the ball alone.
+        if (!(cg.x > s.rear_axle().position_x_m && cg.x < s.hitch->position_m.x))
+            at.fail("body.cg_position_m", "CG outside the trailer's supports: x = " + fmt(cg.x) +
+                                              " m, expected strictly between " + last + ".position_x_m (" +
+                                              fmt(s.rear_axle().position_x_m) + ") and hitch.position_m x (" +
+                                              fmt(s.hitch->position_m.x) + ")");
+    } else if (!(cg.x > s.rear_axle().position_x_m && cg.x < s.front_axle().position_x_m))
         at.fail("body.cg_position_m", "CG outside the wheelbase: x = " + fmt(cg.x) +
                                           " m, expected strictly between " + last + ".position_x_m (" +
                                           fmt(s.rear_axle().position_x_m) + ") and axles[1].position_x_m (" +
@@ -605,7 +677,7 @@ void check_rules(const VehicleSettings& s, const Locator& at, double step_s) {
                                             " m²: expected at most the bounding rectangle (typically 0.8-0.85 of it)");
     check_spring_lengths(at, s);
     check_step_limits(s, at, step_s);
-    check_steering_geometry(at, s); // after the lock angle and Ackermann ranges
+    if (!s.is_trailer()) check_steering_geometry(at, s); // after the lock angle and Ackermann ranges
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -776,7 +848,7 @@ TyreSettings tyre(io::TableReader& axle, Locator& at) {
     return t;
 }
 
-AxleSettings axle(io::TableReader& r, Locator& at) {
+AxleSettings axle(io::TableReader& r, Locator& at, bool trailer) {
     AxleSettings a;
     a.name = text(r, at, "name");
     a.position_x_m = number(r, at, "position_x_m");
@@ -802,8 +874,11 @@ AxleSettings axle(io::TableReader& r, Locator& at) {
                             " = true");
     };
     a.steered = flag(r, at, "steered");
+    // Said here, before the steering ratio or a differential would be asked for.
+    if (trailer && a.steered) r.fail("steered", "a trailer is steered by its hitch: expected steered = false");
     only_if(a.steered, "steered", "steering_ratio", a.steering_ratio);
     a.driven = flag(r, at, "driven");
+    if (trailer && a.driven) r.fail("driven", "a trailer has no engine: expected driven = false");
     a.braked = flag(r, at, "braked");
     only_if(a.braked, "braked", "brake_share", a.brake_share);
     a.handbrake = flag(r, at, "handbrake");
@@ -887,7 +962,29 @@ VehicleSettings load_vehicle(const std::string& path, const FileOverrides& overr
         s.aero.frontal_area_m2 = number(r, at, "frontal_area_m2");
         r.finish();
     }
-    for (io::TableReader& r : top.tables("axles")) s.axles.push_back(axle(r, at));
+    // A [hitch] makes the vehicle a trailer: no engine, transmission, steering or driver aids.
+    const bool trailer = top.has("hitch");
+    if (trailer) {
+        io::TableReader r = top.table("hitch");
+        s.hitch = HitchSettings{vec3(r, at, "position_m", "[x, y, z]")};
+        r.finish();
+        for (const char* table : {"engine", "transmission", "steering", "driver_aids", "tow_ball"})
+            if (top.has(table))
+                top.fail(table, std::string("a trailer (it has a [hitch]) has no [") + table + "]: expected [" + table +
+                                    "] removed" +
+                                    (std::string(table) == "tow_ball" ? " (a trailer cannot tow)" : ""));
+    } else {
+        // Said here, before the first missing table of a powered vehicle is reported.
+        if (!top.has("engine"))
+            top.fail("engine", "missing required table [engine]: expected [engine], or a [hitch] table if this "
+                               "vehicle is a trailer");
+        if (top.has("tow_ball")) {
+            io::TableReader r = top.table("tow_ball");
+            s.tow_ball = TowBallSettings{vec3(r, at, "position_m", "[x, y, z]")};
+            r.finish();
+        }
+    }
+    for (io::TableReader& r : top.tables("axles")) s.axles.push_back(axle(r, at, trailer));
     if (top.has("anti_roll_bars")) {
         for (io::TableReader& r : top.tables("anti_roll_bars")) {
             AntiRollBarSettings bar;
@@ -897,7 +994,7 @@ VehicleSettings load_vehicle(const std::string& path, const FileOverrides& overr
             s.anti_roll_bars.push_back(bar);
         }
     }
-    {
+    if (!trailer) {
         io::TableReader r = top.table("engine");
         EngineSettings& e = s.engine;
         e.torque_curve = torque_curve(r, at);
@@ -921,14 +1018,14 @@ VehicleSettings load_vehicle(const std::string& path, const FileOverrides& overr
         e.sound_rpm = number(r, at, "sound_rpm");
         r.finish();
     }
-    s.transmission = transmission(top, at);
-    {
+    if (!trailer) s.transmission = transmission(top, at);
+    if (!trailer || top.has("brakes")) { // a trailer's brakes are optional
         io::TableReader r = top.table("brakes");
         s.brakes.max_torque_nm = number(r, at, "max_torque_nm");
         s.brakes.handbrake_torque_nm = number(r, at, "handbrake_torque_nm");
         r.finish();
     }
-    {
+    if (!trailer) {
         io::TableReader r = top.table("steering");
         s.steering.lock_angle_rad = angle(r, at, "lock_angle");
         s.steering.ackermann = number(r, at, "ackermann");
@@ -949,7 +1046,7 @@ VehicleSettings load_vehicle(const std::string& path, const FileOverrides& overr
         }
         r.finish();
     }
-    {
+    if (!trailer) {
         io::TableReader r = top.table("driver_aids");
         s.aids.abs = r.boolean("abs");
         s.aids.traction_control = r.boolean("traction_control");

@@ -1,5 +1,6 @@
 // Maneuver names, the test track, and run_maneuver's dispatch.
 #include <stdexcept>
+#include <string>
 
 #include "maneuvers/maneuver_runs.hpp"
 #include "vde/maneuvers.hpp"
@@ -24,6 +25,11 @@ const std::vector<ManeuverKind>& crash_maneuvers() {
     return kinds;
 }
 
+const std::vector<ManeuverKind>& towing_maneuvers() {
+    static const std::vector<ManeuverKind> kinds = {ManeuverKind::snaking};
+    return kinds;
+}
+
 const char* maneuver_name(ManeuverKind kind) {
     switch (kind) {
     case ManeuverKind::accel: return "accel";
@@ -36,13 +42,14 @@ const char* maneuver_name(ManeuverKind kind) {
     case ManeuverKind::tilttable: return "tilttable";
     case ManeuverKind::jturn: return "jturn";
     case ManeuverKind::barrier: return "barrier";
+    case ManeuverKind::snaking: return "snaking";
     }
     return "?";
 }
 
 ManeuverKind parse_maneuver(const std::string& name) {
     std::string names;
-    for (const auto* list : {&all_maneuvers(), &rollover_maneuvers(), &crash_maneuvers()})
+    for (const auto* list : {&all_maneuvers(), &rollover_maneuvers(), &crash_maneuvers(), &towing_maneuvers()})
         for (ManeuverKind k : *list) {
             if (name == maneuver_name(k)) return k;
             names += std::string(names.empty() ? "" : ", ") + maneuver_name(k);
@@ -69,6 +76,11 @@ WorldSettings test_track() {
 
 ManeuverResult run_maneuver(ManeuverKind kind, const VehicleSettings& vehicle, const ManeuverOptions& options) {
     using namespace maneuvers;
+    // A trailer has no engine and, on one axle, cannot stand alone: it runs as the snaking
+    // maneuver's trailer, behind a tow vehicle.
+    if (vehicle.is_trailer())
+        throw std::invalid_argument(std::string(maneuver_name(kind)) + ": \"" + vehicle.name +
+                                    "\" is a trailer: expected a powered vehicle (a trailer runs as snaking's --trailer)");
     ManeuverResult r;
     switch (kind) {
     case ManeuverKind::accel: r = run_accel(vehicle, options); break;
@@ -80,6 +92,7 @@ ManeuverResult run_maneuver(ManeuverKind kind, const VehicleSettings& vehicle, c
     case ManeuverKind::lanechange: r = run_lanechange(vehicle, options); break;
     case ManeuverKind::tilttable: r = run_tilttable(vehicle, options); break;
     case ManeuverKind::jturn: r = run_jturn(vehicle, options); break;
+    case ManeuverKind::snaking: r = run_snaking(vehicle, options); break;
     case ManeuverKind::barrier: r = run_barrier(vehicle, options); break;
     }
     r.kind = kind;

@@ -570,6 +570,13 @@ void OdeVehicle::update_state(double h, bool moved) {
     s.engine_torque_nm = pt.engine_torque();
     s.gear = pt.gear();
     s.clutch_engagement = pt.clutch_engagement();
+    if (settings_.is_trailer()) { // its powertrain is a placeholder (core/vehicle_core.hpp)
+        s.engine_rpm = 0.0;
+        s.engine_running = false;
+        s.engine_torque_nm = 0.0;
+        s.gear = 0;
+        s.clutch_engagement = 0.0;
+    }
     s.wheels.resize(wheels_.size());
     for (int i = 0; i < wheel_count(); ++i) {
         const Wheel& w = *wheels_[i];
@@ -647,6 +654,14 @@ void OdeVehicle::set_forward_speed(double speed) {
     last_velocity_ = to_vec(dBodyGetLinearVel(chassis_));
     update_state(1.0, false);
     last_velocity_ = state_.velocity;
+}
+
+Vec3 OdeVehicle::world_point(const Vec3& local) const {
+    // The chassis body sits at the sprung CG, so a vehicle-frame point is offset from it.
+    const Vec3 rel = local - sprung_cg_m_;
+    dVector3 out;
+    dBodyGetRelPointPos(chassis_, rel.x, rel.y, rel.z, out);
+    return to_vec(out);
 }
 
 void OdeVehicle::continue_from(const OdeVehicle& old) {

@@ -64,6 +64,10 @@ public:
     VehicleState state() const { return state_; }
     const VehicleSettings& settings() const { return settings_; }
     dSpaceID space() const { return space_; }
+    // Towing (ode/hitches.hpp): the chassis the hitch joins, and where a vehicle-frame point of the
+    // body is now in the world, m.
+    dBodyID chassis() const { return chassis_; }
+    Vec3 world_point(const Vec3& vehicle_frame_m) const;
 
 private:
     struct Wheel;

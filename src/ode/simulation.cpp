@@ -12,6 +12,7 @@
 
 #include "ode/contact_log.hpp"
 #include "ode/fixed_boxes.hpp"
+#include "ode/hitches.hpp"
 #include "ode/ode_context.hpp"
 #include "ode/ode_vehicle.hpp"
 #include "ode/terrain.hpp"
@@ -44,6 +45,7 @@ public:
     int add_vehicle(const VehicleSettings& settings, const Pose& pose) override;
     void remove_vehicle(int index) override {
         vehicle(index);
+        hitches_->detach_vehicle(index); // its hitch goes with it
         const std::lock_guard lock(ode::shared_state_mutex()); // its geoms leave the space
         vehicles_[static_cast<std::size_t>(index)].reset();
     }
@@ -61,6 +63,16 @@ public:
     void repair(int index) override { vehicle(index).repair(); }
     int object_count() const override { return objects_->count(); }
     ObjectState object_state(int id) const override { return objects_->state(id); }
+    Vec3 vehicle_point(int index, const Vec3& local) const override { return vehicle(index).world_point(local); }
+    void attach(int tow, int trailer) override {
+        const ode::OdeVehicle& t = vehicle(tow);
+        hitches_->attach(tow, t.chassis(), trailer, vehicle(trailer).chassis(),
+                         t.world_point(t.settings().tow_ball->position_m));
+    }
+    void detach(int trailer) override { hitches_->detach_trailer(trailer); }
+    int tow_of(int trailer) const override { return hitches_->tow_of(trailer); }
+    int trailer_of(int tow) const override { return hitches_->trailer_of(tow); }
+    Vec3 hitch_force_on_trailer_n(int trailer) const override { return hitches_->force_on_trailer_n(trailer); }
 
 private:
     ode::StepEnvironment env() const {
@@ -88,6 +100,7 @@ private:
     std::vector<CollisionEvent> events_;
     std::vector<CollisionEvent> all_events_; // this step's, before the config's impulse filter
     std::vector<std::unique_ptr<ode::OdeVehicle>> vehicles_;
+    std::unique_ptr<ode::Hitches> hitches_; // ball joints between coupled chassis
     unsigned long rng_state_ = 0;
     // This world's own threading implementation: ODE's default one is a single object that all
     // worlds share, and two worlds stepping on two threads broke its job list.
@@ -112,6 +125,7 @@ OdeBackend::OdeBackend(const WorldSettings& world, const SimulationConfig& confi
     car_spaces_ = dHashSpaceCreate(nullptr);
     dSpaceSetCleanup(car_spaces_, 0); // each car destroys its own space
     contacts_ = dJointGroupCreate(0);
+    hitches_ = std::make_unique<ode::Hitches>(world_);
     try {
         const std::lock_guard lock(ode::shared_state_mutex()); // a trimesh geom is made
         terrain_ = std::make_unique<ode::Terrain>(world, space_);
@@ -137,6 +151,7 @@ OdeBackend::~OdeBackend() {
     ode::ensure_ode_initialised(); // this thread may never have used ODE
     {
         const std::lock_guard lock(ode::shared_state_mutex()); // trimesh geoms go
+        hitches_.reset(); // its joints, before their bodies and the world
         vehicles_.clear();
         objects_.reset();
         boxes_.reset();
@@ -163,6 +178,7 @@ int OdeBackend::add_vehicle(const VehicleSettings& settings, const Pose& pose) {
 void OdeBackend::teleport(int index, const Pose& pose, double forward_speed_m_s) {
     const ode::OdeVehicle& old = vehicle(index);
     ode::ensure_ode_initialised();
+    hitches_->detach_vehicle(index); // its bodies are rebuilt: a moved car or trailer is uncoupled
     {
         const std::lock_guard lock(ode::shared_state_mutex());
         auto fresh = std::make_unique<ode::OdeVehicle>(old.settings(), env(), car_spaces_, pose, index);
@@ -226,15 +242,19 @@ void OdeBackend::collide_cars_with_each_other() {
         dWorldID world;
         dJointGroupID contacts;
         ode::ContactMaterial body;
-    } ctx{&log_, world_, contacts_, objects_->bodywork()};
+        const ode::Hitches* hitches;
+    } ctx{&log_, world_, contacts_, objects_->bodywork(), hitches_.get()};
     // First the car spaces whose boxes overlap, then the parts of each such pair.
     dSpaceCollide(car_spaces_, &ctx, [](void* data, dGeomID a, dGeomID b) {
         dSpaceCollide2(a, b, data, [](void* d, dGeomID g1, dGeomID g2) {
             auto* c = static_cast<Ctx*>(d);
-            std::array<dContactGeom, 4> raw{};
-            const int n = dCollide(g1, g2, static_cast<int>(raw.size()), raw.data(), sizeof(dContactGeom));
             const auto* t1 = static_cast<const ode::PartyTag*>(dGeomGetData(g1));
             const auto* t2 = static_cast<const ode::PartyTag*>(dGeomGetData(g2));
+            // A coupled pair meets at the ball: the drawbar passes under the tow car's bumper, which
+            // the two collision boxes would not allow at an angle.
+            if (c->hitches->coupled(t1->id, t2->id)) return;
+            std::array<dContactGeom, 4> raw{};
+            const int n = dCollide(g1, g2, static_cast<int>(raw.size()), raw.data(), sizeof(dContactGeom));
             // Bodywork against bodywork, or a tyre (rubber, the reference material) against either.
             const ode::ContactMaterial m1 = t1->part < 0 ? c->body : ode::tyre_rubber;
             const ode::ContactMaterial m2 = t2->part < 0 ? c->body : ode::tyre_rubber;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "vde/simulation.hpp"
@@ -32,6 +33,20 @@ public:
     virtual int object_count() const = 0;
     virtual void repair(int index) = 0; // undoes the car's crush damage
     virtual ObjectState object_state(int object_id) const = 0; // id already checked
+
+    // Towing (vde::Simulation::attach_trailer checks the pair first). A model without hitches
+    // keeps these defaults, which refuse.
+    virtual Vec3 vehicle_point(int /*index*/, const Vec3& /*vehicle_frame_m*/) const { no_hitches(); }
+    virtual void attach(int /*tow*/, int /*trailer*/) { no_hitches(); }
+    virtual void detach(int /*trailer*/) { no_hitches(); }
+    virtual int tow_of(int /*trailer*/) const { return -1; }
+    virtual int trailer_of(int /*tow*/) const { return -1; }
+    virtual Vec3 hitch_force_on_trailer_n(int /*trailer*/) const { no_hitches(); } // world frame, N
+
+private:
+    [[noreturn]] static void no_hitches() {
+        throw std::invalid_argument("vde::Simulation: the analytic model has no hitch: expected Model::ode to tow");
+    }
 };
 
 // Both take an already checked config (step_s in range).

@@ -9,6 +9,7 @@
 
 #include "sim/argument_checks.hpp"
 #include "sim/backend.hpp"
+#include "sim/hitch_checks.hpp"
 #include "vde/files.hpp"
 
 namespace vde {
@@ -139,6 +140,95 @@ void Simulation::step() {
 }
 
 void Simulation::repair(VehicleId id) { impl_->backend->repair(impl_->index("repair", id)); }
+
+// ---- Towing: the roles and the coupling rules are checked here (sim/hitch_checks.hpp), the
+// joint is the backend's.
+namespace {
+void need_role(const char* call, const VehicleSettings& s, bool trailer) {
+    const std::string who = s.name.empty() ? std::string("the vehicle") : "\"" + s.name + "\"";
+    if (trailer && !s.is_trailer())
+        throw std::invalid_argument(std::string("vde::Simulation::") + call + ": " + who +
+                                    " is not a trailer: expected a vehicle with a [hitch]");
+    if (!trailer && !s.tow_ball)
+        throw std::invalid_argument(std::string("vde::Simulation::") + call + ": " + who +
+                                    " has no tow ball: expected a vehicle with a [tow_ball]");
+}
+} // namespace
+
+void Simulation::attach_trailer(VehicleId tow, VehicleId trailer) {
+    const int t = impl_->index("attach_trailer", tow), r = impl_->index("attach_trailer", trailer);
+    const VehicleSettings& ts = impl_->backend->settings(t);
+    const VehicleSettings& rs = impl_->backend->settings(r);
+    need_role("attach_trailer", ts, false);
+    need_role("attach_trailer", rs, true);
+    if (impl_->backend->trailer_of(t) >= 0)
+        throw std::invalid_argument("vde::Simulation::attach_trailer: vehicle " + std::to_string(tow) +
+                                    " already tows a trailer: expected detach_trailer first");
+    if (impl_->backend->tow_of(r) >= 0)
+        throw std::invalid_argument("vde::Simulation::attach_trailer: trailer " + std::to_string(trailer) +
+                                    " is already coupled: expected detach_trailer first");
+    sim::check_coupling(ts, impl_->backend->state(t), impl_->backend->vehicle_point(t, ts.tow_ball->position_m), rs,
+                        impl_->backend->state(r), impl_->backend->vehicle_point(r, rs.hitch->position_m));
+    impl_->backend->attach(t, r);
+}
+
+void Simulation::detach_trailer(VehicleId trailer) {
+    const int r = impl_->index("detach_trailer", trailer);
+    if (impl_->backend->tow_of(r) < 0)
+        throw std::invalid_argument("vde::Simulation::detach_trailer: vehicle " + std::to_string(trailer) +
+                                    " is not a coupled trailer");
+    impl_->backend->detach(r);
+}
+
+VehicleId Simulation::tow_of(VehicleId trailer) const {
+    const int t = impl_->backend->tow_of(impl_->index("tow_of", trailer));
+    return t < 0 ? -1 : impl_->id_of_backend[static_cast<std::size_t>(t)];
+}
+
+VehicleId Simulation::trailer_of(VehicleId tow) const {
+    const int r = impl_->backend->trailer_of(impl_->index("trailer_of", tow));
+    return r < 0 ? -1 : impl_->id_of_backend[static_cast<std::size_t>(r)];
+}
+
+Simulation::HitchForce Simulation::hitch_force(VehicleId trailer) const {
+    const int r = impl_->index("hitch_force", trailer);
+    if (impl_->backend->tow_of(r) < 0)
+        throw std::invalid_argument("vde::Simulation::hitch_force: vehicle " + std::to_string(trailer) +
+                                    " is not a coupled trailer");
+    const Vec3 f = impl_->backend->hitch_force_on_trailer_n(r);
+    // Into the trailer's frame: the rows of its rotation (Rᵀ f).
+    const Quat& q = impl_->backend->state(r).orientation;
+    const Vec3 x{1 - 2 * (q.y * q.y + q.z * q.z), 2 * (q.x * q.y + q.w * q.z), 2 * (q.x * q.z - q.w * q.y)};
+    const Vec3 y{2 * (q.x * q.y - q.w * q.z), 1 - 2 * (q.x * q.x + q.z * q.z), 2 * (q.y * q.z + q.w * q.x)};
+    const Vec3 z{2 * (q.x * q.z + q.w * q.y), 2 * (q.y * q.z - q.w * q.x), 1 - 2 * (q.x * q.x + q.y * q.y)};
+    auto dot = [&](const Vec3& a) { return a.x * f.x + a.y * f.y + a.z * f.z; };
+    return {dot(z), dot(x), dot(y)};
+}
+
+Pose Simulation::coupled_trailer_pose(VehicleId tow, const VehicleSettings& trailer) const {
+    const int t = impl_->index("coupled_trailer_pose", tow);
+    const VehicleSettings& ts = impl_->backend->settings(t);
+    need_role("coupled_trailer_pose", ts, false);
+    need_role("coupled_trailer_pose", trailer, true);
+    const Vec3 ball = impl_->backend->vehicle_point(t, ts.tow_ball->position_m);
+    Pose pose = sim::coupled_pose(trailer, ball, sim::heading_rad(impl_->backend->state(t)));
+    // A ball higher than the coupling head: the trailer starts that much above the ground, head on
+    // the ball, and settles onto its wheels nose-up about the ball, as a jockey wheel would set it.
+    const double lift = ball.z - trailer.hitch->position_m.z - terrain_height(pose.position.x, pose.position.y);
+    if (lift > 0.0) pose.position.z = lift;
+    return pose;
+}
+
+VehicleId Simulation::add_trailer(VehicleId tow, const VehicleSettings& trailer) {
+    const VehicleId id = add_vehicle(trailer, coupled_trailer_pose(tow, trailer));
+    try {
+        attach_trailer(tow, id);
+    } catch (...) {
+        remove_vehicle(id); // a trailer that cannot couple is not left standing on its nose
+        throw;
+    }
+    return id;
+}
 
 const std::vector<CollisionEvent>& Simulation::collision_events() const { return impl_->events; }
 

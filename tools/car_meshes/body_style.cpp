@@ -30,6 +30,19 @@ Style style_for(const std::string& stem, const vde::BodySettings& b) {
                 {{{0.0, 0.0}, {1.0, 0.0}}},
                 2.0, 2.0, 1.0, 0.55, 0.30,
                 {"paint", 0.05, 0.10, 0.55, 0.7, 110}, false, false, true, true};
+    if (stem.find("caravan") != std::string::npos)
+        // A touring caravan: a tall box with a sloped, rounded front, a window band and a flat
+        // roof to a square tail (the drawbar ahead of the body is not drawn).
+        return {{{{0.0, 0.35}, {0.08, 0.55}, {1.0, 0.58}}},
+                {{{0.0, 0.55}, {0.06, 0.92}, {0.12, 1.0}, {0.99, 1.0}, {1.0, 0.97}}},
+                0.0, 1.0, 0.97, 0.06, 0.02,
+                {"paint", 0.93, 0.93, 0.90, 0.5, 60}, false, false, false, false};
+    if (stem.find("octavia") != std::string::npos)
+        // An estate: a saloon's nose and windscreen, the roof carried to an upright tailgate.
+        return {{{{0.0, 0.45}, {0.05, 0.55}, {0.22, 0.63}, {0.28, 0.65}, {0.80, 0.68}, {0.97, 0.68}, {1.0, 0.62}}},
+                {{{0.27, 0.65}, {0.39, 0.97}, {0.44, 1.0}, {0.94, 0.99}, {0.99, 0.90}}},
+                0.28, 0.985, 0.82, 0.15, 0.06,
+                {"paint", 0.55, 0.58, 0.62, 0.7, 100}, false, true, false, false};
     if (b.height_m > 2.0 && b.length_m > 9.5)
         // A bus or a coach: a box with an upright windscreen, windows down both sides and a flat
         // roof from end to end.

@@ -20,7 +20,7 @@
 
 namespace vde {
 
-enum class ManeuverKind { accel, topspeed, brake, skidpad, coastdown, stepsteer, lanechange, tilttable, jturn, barrier };
+enum class ManeuverKind { accel, topspeed, brake, skidpad, coastdown, stepsteer, lanechange, tilttable, jturn, barrier, snaking };
 
 // The performance and handling maneuvers, in the order of the issue's table: the ones `vde validate`
 // runs against published road-test figures.
@@ -30,6 +30,8 @@ const std::vector<ManeuverKind>& all_maneuvers();
 const std::vector<ManeuverKind>& rollover_maneuvers();
 // The crash maneuvers (issue 13): the full-width rigid barrier. ODE only.
 const std::vector<ManeuverKind>& crash_maneuvers();
+// The towing maneuvers (issue 10): snaking, a car with ManeuverOptions::trailer. ODE only.
+const std::vector<ManeuverKind>& towing_maneuvers();
 const char* maneuver_name(ManeuverKind kind);
 // "accel" -> ManeuverKind::accel (any maneuver of either list); throws std::invalid_argument naming the valid names otherwise.
 ManeuverKind parse_maneuver(const std::string& name);
@@ -50,6 +52,7 @@ struct ManeuverOptions {
     // with slicks and downforce needs more.
     double skidpad_max_g = 1.6;
     double barrier_speed_kmh = 56.0;      // barrier: impact speed, km/h (NCAP's full-width frontal test)
+    std::optional<VehicleSettings> trailer; // snaking: the trailer the vehicle tows (a file with a [hitch])
     std::function<void(const ManeuverProgress&)> progress; // may be empty
     double progress_interval_s = 1.0;     // simulated time between progress calls, s
 };

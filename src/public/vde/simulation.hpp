@@ -121,6 +121,47 @@ public:
     void reset(VehicleId id);
     // Undoes a car's crash damage (VehicleState::crush) where it stands.
     void repair(VehicleId id);
+
+    // ---- Towing (issue 10; docs/vehicles.md#towing). ODE model only: the analytic model refuses
+    // each call with std::invalid_argument. A trailer is a vehicle whose file has a [hitch]; a tow
+    // vehicle's has a [tow_ball]. Coupled, the two chassis share a ball joint at the tow ball.
+    //
+    // What the hitch carries, from the last step (zero before the first step after coupling). The
+    // ball's force on the trailer, in the trailer's frame.
+    struct HitchForce {
+        double tongue_load_n = 0.0;  // the trailer's nose weight on the ball (the ball's upward push on the trailer), N
+        double longitudinal_n = 0.0; // along the trailer's x, positive pulling it forward, N
+        double lateral_n = 0.0;      // along the trailer's y, positive pushing its nose left, N
+    };
+    // Largest distance between the tow ball and the trailer's coupling head that attach_trailer
+    // accepts, m, and the speeds below which both count as at rest, m/s and rad/s.
+    static constexpr double max_coupling_gap_m = 0.05;
+    static constexpr double max_coupling_speed_m_s = 0.05;
+    static constexpr double max_coupling_rate_rad_s = 0.05;
+    // Couples trailer to tow at tow's ball (the trailer's coupling head is taken to be there).
+    // std::invalid_argument, saying why, unless tow has a [tow_ball] and tows nothing, trailer is
+    // a trailer not coupled yet, the two points are within max_coupling_gap_m and both vehicles
+    // are at rest (every speed and turn rate below the limits above).
+    void attach_trailer(VehicleId tow, VehicleId trailer);
+    // Uncouples the trailer where it stands (std::invalid_argument if it is not coupled). A
+    // single-axle trailer left alone tips onto its nose, as a real one without its jockey wheel.
+    void detach_trailer(VehicleId trailer);
+    // The vehicle towing trailer, or -1 if it is not coupled; the trailer tow is towing, or -1.
+    VehicleId tow_of(VehicleId trailer) const;
+    VehicleId trailer_of(VehicleId tow) const;
+    // The coupled trailer's hitch force (std::invalid_argument if it is not coupled).
+    HitchForce hitch_force(VehicleId trailer) const;
+    // Where to add_vehicle a trailer so its coupling head is at tow's ball now: straight behind
+    // it, at its heading, in its design attitude. A ball higher than the head lifts the trailer
+    // off the ground by the difference (coupled, it then settles onto its wheels, nose-up about
+    // the ball); a lower ball leaves the gap. std::invalid_argument unless tow has a [tow_ball]
+    // and trailer a [hitch].
+    Pose coupled_trailer_pose(VehicleId tow, const VehicleSettings& trailer) const;
+    // Adds the trailer at coupled_trailer_pose and couples it (tow must be at rest).
+    VehicleId add_trailer(VehicleId tow, const VehicleSettings& trailer);
+    // remove_vehicle of either vehicle removes the hitch. teleport and reset rebuild a vehicle's
+    // bodies, so they uncouple it first: to move a pair, teleport the tow vehicle, then teleport
+    // the trailer to coupled_trailer_pose and attach_trailer again.
     // Whether id names a car in this simulation now.
     bool contains(VehicleId id) const;
 

@@ -277,6 +277,17 @@ struct DamageSettings {
     double engine_seize_crush_m = 0.0;          // front zone's permanent crush that stops the engine for good (until repaired), m; 0: never
 };
 
+// Towing (issue 10; docs/vehicle-format.md#towing). A trailer is a vehicle with no engine: its
+// [hitch] gives the coupling head, and its axles are neither driven nor steered. A tow vehicle's
+// [tow_ball] gives the ball the hitch couples to. Both points are in the vehicle's own frame, and
+// vde::Simulation::attach_trailer joins them with a ball joint.
+struct HitchSettings {
+    Vec3 position_m; // the trailer's coupling head (the ball's centre when coupled), vehicle frame, m
+};
+struct TowBallSettings {
+    Vec3 position_m; // the tow ball's centre, vehicle frame, m
+};
+
 struct VehicleSettings {
     std::string name;
     std::string source_path; // file the settings came from (empty if built in code)
@@ -293,6 +304,12 @@ struct VehicleSettings {
     GameplaySettings gameplay;
     std::vector<CrushZoneSettings> crush_zones; // none: a rigid body that never deforms
     DamageSettings damage;
+    // Present: the vehicle is a trailer, and engine, transmission, steering and driver_aids are
+    // unused (left as built; the file has none of those tables).
+    std::optional<HitchSettings> hitch;
+    std::optional<TowBallSettings> tow_ball; // present: the vehicle can tow a trailer
+
+    bool is_trailer() const { return hitch.has_value(); }
 
     // The outermost axles, which bound the wheelbase.
     const AxleSettings& front_axle() const { return axles.front(); }
