@@ -20,10 +20,7 @@ namespace {
 std::vector<std::string> shipped_vehicles() {
     std::vector<std::string> names;
     for (const auto& e : std::filesystem::directory_iterator(test::repo_path("vehicles")))
-        // A trailer (a [hitch]) has no engine and cannot stand alone on its one axle: it is tested
-        // coupled, in test_towing.cpp.
-        if (e.path().extension() == ".toml" && !load_vehicle(e.path().string()).is_trailer())
-            names.push_back(e.path().stem().string());
+        if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
     std::sort(names.begin(), names.end());
     return names;
 }

@@ -17,7 +17,7 @@ namespace vde {
 namespace {
 
 VehicleSettings octavia() { return test::shipped_vehicle("skoda_octavia_combi"); }
-VehicleSettings caravan() { return test::shipped_vehicle("touring_caravan"); }
+VehicleSettings caravan() { return test::shipped_vehicle("trailers/touring_caravan"); }
 
 // The caravan's nose weight by its static moment balance about the axle, from the file's numbers
 // in the trailer frame: T = m·g·(x_axle − x_cg)/(x_axle − x_hitch).

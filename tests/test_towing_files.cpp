@@ -41,7 +41,7 @@ const std::string hitch_line = "position_m = [3.90, 0.0, 0.42]";
 const std::string ball_line = "position_m = [-3.86, 0.0, 0.455]";
 
 TEST(TowingFiles, TheShippedCaravanIsATrailerAndTheOctaviaATowCar) {
-    const VehicleSettings caravan = test::shipped_vehicle("touring_caravan");
+    const VehicleSettings caravan = test::shipped_vehicle("trailers/touring_caravan");
     ASSERT_TRUE(caravan.is_trailer());
     EXPECT_DOUBLE_EQ(caravan.hitch->position_m.x, 3.90);
     EXPECT_DOUBLE_EQ(caravan.hitch->position_m.z, 0.42);
@@ -54,13 +54,13 @@ TEST(TowingFiles, TheShippedCaravanIsATrailerAndTheOctaviaATowCar) {
 }
 
 TEST(TowingFiles, ATrailerWithoutAHitchIsAVehicleMissingItsEngine) {
-    const std::string text = read("vehicles/touring_caravan.toml");
+    const std::string text = read("vehicles/trailers/touring_caravan.toml");
     expect_caravan_error(edited(edited(text, "\n[hitch]\n", "\n"), hitch_line, ""), "engine",
                          "or a [hitch] table if this vehicle is a trailer");
 }
 
 TEST(TowingFiles, ATrailerHasNoEngineTransmissionSteeringDriverAidsOrTowBall) {
-    const std::string text = read("vehicles/touring_caravan.toml");
+    const std::string text = read("vehicles/trailers/touring_caravan.toml");
     expect_caravan_error(text + "\n[engine]\nidle_rpm = 800\n", "engine", "a trailer (it has a [hitch]) has no [engine]");
     expect_caravan_error(text + "\n[transmission]\nefficiency = 0.9\n", "transmission", "has no [transmission]");
     expect_caravan_error(text + "\n[steering]\nlock_angle_deg = 30\n", "steering", "has no [steering]");
@@ -69,7 +69,7 @@ TEST(TowingFiles, ATrailerHasNoEngineTransmissionSteeringDriverAidsOrTowBall) {
 }
 
 TEST(TowingFiles, ATrailersAxleIsNeitherDrivenNorSteered) {
-    const std::string text = read("vehicles/touring_caravan.toml");
+    const std::string text = read("vehicles/trailers/touring_caravan.toml");
     expect_caravan_error(edited(text, "driven = false", "driven = true"), "axles[1].driven",
                          "a trailer has no engine: expected driven = false");
     expect_caravan_error(edited(text, "steered = false", "steered = true\nsteering_ratio = 1.0"), "axles[1].steered",
@@ -77,7 +77,7 @@ TEST(TowingFiles, ATrailersAxleIsNeitherDrivenNorSteered) {
 }
 
 TEST(TowingFiles, ABadHitchIsAnError) {
-    const std::string text = read("vehicles/touring_caravan.toml");
+    const std::string text = read("vehicles/trailers/touring_caravan.toml");
     expect_caravan_error(edited(text, hitch_line, "position = [3.90, 0.0, 0.42]"), "hitch.position_m", "missing");
     expect_caravan_error(edited(text, hitch_line, "position_m = [3.90, 0.42]"), "hitch.position_m",
                          "exactly 3 numbers");
@@ -91,7 +91,7 @@ TEST(TowingFiles, ABadHitchIsAnError) {
 }
 
 TEST(TowingFiles, ATrailersCGLiesBetweenItsAxleAndItsHitch) {
-    const std::string text = read("vehicles/touring_caravan.toml");
+    const std::string text = read("vehicles/trailers/touring_caravan.toml");
     expect_caravan_error(edited(text, "cg_position_m = [0.205, 0.0, 0.95]", "cg_position_m = [4.0, 0.0, 0.95]"),
                          "body.cg_position_m", "CG outside the trailer's supports");
     expect_caravan_error(edited(text, "cg_position_m = [0.205, 0.0, 0.95]", "cg_position_m = [-0.1, 0.0, 0.95]"),
@@ -99,7 +99,7 @@ TEST(TowingFiles, ATrailersCGLiesBetweenItsAxleAndItsHitch) {
 }
 
 TEST(TowingFiles, ATrailersBrakesAreOptionalButMatchItsAxles) {
-    const std::string text = read("vehicles/touring_caravan.toml");
+    const std::string text = read("vehicles/trailers/touring_caravan.toml");
     const std::string no_brakes = text.substr(0, text.find("[brakes]"));
     expect_caravan_error(no_brakes, "axles[1].braked", "no brake torque");
     expect_caravan_error(edited(text, "braked = true\nbrake_share = 1.0", "braked = false"), "brakes.max_torque_nm",
