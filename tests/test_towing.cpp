@@ -4,6 +4,7 @@
 // the tongue load in both; coupling is refused apart or moving; runs repeat bit for bit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -111,6 +112,53 @@ TEST(Towing, DetachAndReattachAtRestWorkButApartOrMovingIsRefused) {
     pair.remove_vehicle(c4);
     EXPECT_EQ(pair.tow_of(v4), -1);
     pair.step();
+    // And removing the trailer frees the tow ball.
+    Simulation again(test::plane_world());
+    const VehicleId c5 = again.add_vehicle(octavia(), {{0, 0, 0}, 0.0});
+    again.remove_vehicle(again.add_trailer(c5, caravan()));
+    EXPECT_EQ(again.trailer_of(c5), -1);
+    again.add_trailer(c5, caravan());
+    again.step();
+}
+
+// Towed straight at a steady 80 km/h, the ball pulls the caravan with what the air and its tyres
+// take: ½·ρ·Cd·A·v² + Crr·(1 + v/v_2)·(m·g − T), from the caravan's file and the world's air.
+TEST(Towing, AtSteadySpeedTheBallPullsTheTrailersDragAndRollingResistance) {
+    const WorldSettings world = test::plane_world();
+    Simulation sim(world);
+    const VehicleId car = sim.add_vehicle(octavia(), {{0, 0, 0}, 0.0});
+    const VehicleId van = sim.add_trailer(car, caravan());
+    test::run_until(sim, 1.0);
+    const double v = 80.0 / 3.6;
+    sim.set_velocity(car, v);
+    sim.set_velocity(van, v);
+    DriverInputs in;
+    in.gear = 4;
+    double throttle = 0.3, pull = 0.0, speed = 0.0;
+    int samples = 0;
+    while (sim.time() < 12.0) {
+        // A plain PI hold on the car's speed; the caravan's pull is what is measured.
+        const double error = v - sim.state(car).forward_speed_m_s;
+        throttle = std::clamp(throttle + 0.5 * error * sim.step_size(), 0.0, 1.0);
+        in.throttle = std::clamp(throttle + 0.3 * error, 0.0, 1.0);
+        sim.set_inputs(car, in);
+        sim.step();
+        if (sim.time() < 8.0) continue;
+        pull += sim.hitch_force(van).longitudinal_n;
+        speed += sim.state(van).forward_speed_m_s;
+        ++samples;
+    }
+    pull /= samples;
+    speed /= samples;
+    const VehicleSettings& t = sim.settings(van);
+    const TyreSettings& tyre = t.axles.front().tyre;
+    const double drag = 0.5 * world.air_density_kg_m3 * t.aero.drag_coefficient * t.aero.frontal_area_m2 * speed * speed;
+    const double axle_load = t.body.curb_mass_kg * world.gravity_m_s2 - moment_balance_tongue_n(t, world.gravity_m_s2);
+    const double rolling = tyre.rolling_resistance * (1.0 + speed / tyre.rolling_resistance_doubling_speed_m_s) * axle_load;
+    std::printf("[measured] pull at %.2f m/s: %.1f N; drag %.1f N + rolling resistance %.1f N = %.1f N\n", speed, pull,
+                drag, rolling, drag + rolling);
+    EXPECT_NEAR(speed, v, 0.3);
+    EXPECT_NEAR(pull, drag + rolling, 0.03 * (drag + rolling));
 }
 
 TEST(Towing, TeleportUncouplesTheVehicleItMoves) {
