@@ -53,7 +53,7 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
                    "is picked by the device's name");
     app.add_flag("--no-devices", o.no_devices, "Keyboard only: ignore gamepads, wheels and pedals");
     app.add_flag("--hide-car", o.hide_car, "Draw everything but the cars, the AI's too (to compare pictures with and without them)");
-    app.add_option("--ai-cars", o.ai_cars, "AI cars driving the world's road (N adds one, Shift+N removes one)")
+    app.add_option("--ai,--ai-cars", o.ai_cars, "AI cars driving the world's road (N adds one, Shift+N removes one)")
         ->check(CLI::Range(0, max_ai_cars));
     app.add_option("--start-x", o.start_x_m, "Start position x, m (default 0)");
     app.add_option("--start-y", o.start_y_m, "Start position y, m (default 0)");

@@ -175,19 +175,32 @@ PathLocation DrivePath::foot_on_segment(PlanePoint p, std::size_t i) const {
     return loc;
 }
 
+double DrivePath::foot_distance2(PlanePoint p, std::size_t i) const {
+    // The same foot as foot_on_segment, without the station, heading and side that only the
+    // nearest segment needs: the search runs this over every candidate segment, every step.
+    const std::size_t m = samples_.size();
+    const std::size_t j = i + 1 < m ? i + 1 : 0;
+    const PlanePoint a = samples_[i], b = samples_[j];
+    const double ex = b.x_m - a.x_m, ey = b.y_m - a.y_m;
+    const double len2 = ex * ex + ey * ey;
+    const double f = len2 > 0.0 ? std::clamp(((p.x_m - a.x_m) * ex + (p.y_m - a.y_m) * ey) / len2, 0.0, 1.0) : 0.0;
+    const double dx = p.x_m - (a.x_m + f * ex), dy = p.y_m - (a.y_m + f * ey);
+    return dx * dx + dy * dy;
+}
+
 PathLocation DrivePath::locate(PlanePoint p) const {
     const std::size_t m = samples_.size();
     const std::size_t segs = closed_ ? m : m - 1;
-    PathLocation best;
-    double best_d = std::numeric_limits<double>::infinity();
+    std::size_t best = 0;
+    double best_d2 = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < segs; ++i) {
-        const PathLocation l = foot_on_segment(p, i);
-        if (std::abs(l.offset_m) < best_d) {
-            best_d = std::abs(l.offset_m);
-            best = l;
+        const double d2 = foot_distance2(p, i);
+        if (d2 < best_d2) {
+            best_d2 = d2;
+            best = i;
         }
     }
-    return best;
+    return foot_on_segment(p, best);
 }
 
 PathLocation DrivePath::locate(PlanePoint p, std::size_t hint, double window_m) const {
@@ -195,19 +208,19 @@ PathLocation DrivePath::locate(PlanePoint p, std::size_t hint, double window_m) 
     const std::size_t segs = closed_ ? m : m - 1;
     const long w = std::max(2L, static_cast<long>(std::ceil(window_m / spacing_m_)));
     if (2 * w + 1 >= static_cast<long>(segs)) return locate(p);
-    PathLocation best;
-    double best_d = std::numeric_limits<double>::infinity();
+    std::size_t best = 0;
+    double best_d2 = std::numeric_limits<double>::infinity();
     for (long k = -w; k <= w; ++k) {
         long i = static_cast<long>(std::min(hint, segs - 1)) + k;
         if (closed_) i = ((i % static_cast<long>(segs)) + static_cast<long>(segs)) % static_cast<long>(segs);
         else if (i < 0 || i >= static_cast<long>(segs)) continue;
-        const PathLocation l = foot_on_segment(p, static_cast<std::size_t>(i));
-        if (std::abs(l.offset_m) < best_d) {
-            best_d = std::abs(l.offset_m);
-            best = l;
+        const double d2 = foot_distance2(p, static_cast<std::size_t>(i));
+        if (d2 < best_d2) {
+            best_d2 = d2;
+            best = static_cast<std::size_t>(i);
         }
     }
-    return best;
+    return foot_on_segment(p, best);
 }
 
 DrivePath DrivePath::offset(double offset_m) const {

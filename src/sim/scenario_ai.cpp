@@ -33,12 +33,17 @@ ScenarioAiCars::ScenarioAiCars(const Scenario& scenario, const WorldSettings& wo
         const ScenarioAiCar& a = scenario.ai_cars[i];
         const std::string key = "ai_cars[" + std::to_string(i + 1) + "]";
         const VehicleSettings v = load_vehicle(a.vehicle_path);
-        DrivePath road;
-        try {
-            road = road_path(world, a.road);
-        } catch (const std::invalid_argument& e) {
-            throw FileError(file, a.source_line, key + ".road", e.what());
+        std::size_t road_index = 0;
+        while (road_index < road_names_.size() && road_names_[road_index] != a.road) ++road_index;
+        if (road_index == road_names_.size()) {
+            try {
+                roads_.push_back(road_path(world, a.road));
+            } catch (const std::invalid_argument& e) {
+                throw FileError(file, a.source_line, key + ".road", e.what());
+            }
+            road_names_.push_back(a.road);
         }
+        const DrivePath& road = roads_[road_index];
         if (a.driver == ScenarioAiDriver::racing && !road.closed())
             throw FileError(file, a.source_line, key + ".driver",
                             "a racing driver needs a closed road, and \"" + a.road + "\" is open");
@@ -74,16 +79,39 @@ ScenarioAiCars::ScenarioAiCars(const Scenario& scenario, const WorldSettings& wo
             r.limit_fraction = a.limit_fraction;
             return RacingDriver(lane, v, world, r);
         };
-        Car car{id, vehicle_limits(v, world), lane, make_driver(), {}, {}, false};
+        Car car{id, vehicle_limits(v, world), lane, make_driver(), {}, {}, false, road_index, 0.0, {}, false};
+        car.lane_offset_m = a.driver == ScenarioAiDriver::racing ? 0.0 : a.lane_offset_m;
         car.summary.vehicle_name = v.name;
         cars_.push_back(std::move(car));
     }
 }
 
+// leader_ahead's horizon (vde/ai.hpp), the traffic driver's lane half width, and how far a car's
+// CG may be from its lane and still be taken for a leader, m; plus room for the two cars'
+// lengths and for where the road's and the lane's stations part in bends.
+constexpr double lead_horizon_m = 250.0;
+constexpr double lead_margin_m = 15.0;
+constexpr double lead_lateral_m = 1.75 + 3.0;
+
 void ScenarioAiCars::gather() {
     all_.clear();
     all_.push_back(obstacle_of(sim_.state(scripted_), scripted_limits_));
-    for (const Car& c : cars_) all_.push_back(obstacle_of(sim_.state(c.id), c.limits));
+    for (Car& c : cars_) {
+        const PathObstacle o = obstacle_of(sim_.state(c.id), c.limits);
+        all_.push_back(o);
+        const DrivePath& road = roads_[c.road];
+        c.on_road = c.on_road_known ? road.locate(o.position, c.on_road.sample, 30.0) : road.locate(o.position);
+        c.on_road_known = true;
+    }
+}
+
+bool ScenarioAiCars::may_lead(const Car& follower, const Car& other) const {
+    if (other.road != follower.road) return true;
+    const DrivePath& road = roads_[follower.road];
+    double ahead = other.on_road.station_m - follower.on_road.station_m;
+    if (road.closed()) ahead = std::remainder(ahead, road.length_m());
+    if (ahead < -lead_margin_m || ahead > lead_horizon_m + lead_margin_m) return false;
+    return std::abs(other.on_road.offset_m - follower.lane_offset_m) <= lead_lateral_m + other.limits.half_width_m;
 }
 
 void ScenarioAiCars::drive(double dt_s) {
@@ -92,8 +120,10 @@ void ScenarioAiCars::drive(double dt_s) {
     for (std::size_t i = 0; i < cars_.size(); ++i) {
         Car& c = cars_[i];
         others_.clear();
-        for (std::size_t k = 0; k < all_.size(); ++k)
-            if (k != i + 1) others_.push_back(all_[k]);
+        others_.push_back(all_[0]); // the scripted car, wherever it is
+        const bool traffic = std::holds_alternative<TrafficDriver>(c.driver);
+        for (std::size_t k = 0; k < cars_.size(); ++k)
+            if (k != i && (!traffic || may_lead(c, cars_[k]))) others_.push_back(all_[k + 1]);
         const VehicleState st = sim_.state(c.id);
         const DriverInputs in = std::visit(
             [&](auto& d) {

@@ -2,6 +2,7 @@
 // driven by their AI every step; each one's summary is kept as the run goes.
 #pragma once
 
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -29,15 +30,25 @@ private:
         DrivePath lane;
         std::variant<TrafficDriver, PathFollower, RacingDriver> driver;
         AiCarSummary summary;
-        PathLocation where;
+        PathLocation where; // on its lane
         bool located = false;
+        std::size_t road = 0;   // index into roads_
+        double lane_offset_m = 0.0;
+        PathLocation on_road;   // this step, on its road's centre line
+        bool on_road_known = false;
     };
     Simulation& sim_;
     VehicleId scripted_;
     VehicleLimits scripted_limits_;
     std::vector<Car> cars_;
+    std::vector<DrivePath> roads_;
+    std::vector<std::string> road_names_;
     std::vector<PathObstacle> all_, others_;
     void gather();
+    // Whether car k could be what traffic car i follows: on another road, or within its horizon
+    // ahead and near its lane. A coarse filter on the road's own stations, with margins, so that
+    // leader_ahead's exact search runs on a few cars instead of all of them.
+    bool may_lead(const Car& follower, const Car& other) const;
 };
 
 } // namespace vde
