@@ -12,6 +12,31 @@ namespace vde {
 namespace {
 constexpr double pi = 3.14159265358979323846;
 
+// The nearest point to p of the segment from sample i to the next (the first, on a closed path's
+// last segment): the segment a→a+e and the fraction f along it.
+struct Foot {
+    PlanePoint a;
+    double ex = 0.0, ey = 0.0, len2 = 0.0, f = 0.0;
+};
+Foot foot_of(const std::vector<PlanePoint>& samples, PlanePoint p, std::size_t i) {
+    const std::size_t j = i + 1 < samples.size() ? i + 1 : 0;
+    Foot r;
+    r.a = samples[i];
+    r.ex = samples[j].x_m - r.a.x_m;
+    r.ey = samples[j].y_m - r.a.y_m;
+    r.len2 = r.ex * r.ex + r.ey * r.ey;
+    r.f = r.len2 > 0.0 ? std::clamp(((p.x_m - r.a.x_m) * r.ex + (p.y_m - r.a.y_m) * r.ey) / r.len2, 0.0, 1.0) : 0.0;
+    return r;
+}
+
+// The squared distance from p to that nearest point, m². The search runs this over every
+// candidate segment, every step; only the nearest one needs its station, heading and side.
+double distance2(const std::vector<PlanePoint>& samples, PlanePoint p, std::size_t i) {
+    const Foot ft = foot_of(samples, p, i);
+    const double dx = p.x_m - (ft.a.x_m + ft.f * ft.ex), dy = p.y_m - (ft.a.y_m + ft.f * ft.ey);
+    return dx * dx + dy * dy;
+}
+
 PlanePoint catmull_rom(const PlanePoint& p0, const PlanePoint& p1, const PlanePoint& p2, const PlanePoint& p3, double t) {
     const double t2 = t * t, t3 = t2 * t;
     auto f = [&](double a, double b, double c, double d) {
@@ -156,36 +181,19 @@ double DrivePath::curvature_at(double station_m) const {
 }
 
 PathLocation DrivePath::foot_on_segment(PlanePoint p, std::size_t i) const {
-    const std::size_t m = samples_.size();
-    const std::size_t j = i + 1 < m ? i + 1 : 0;
-    const PlanePoint a = samples_[i], b = samples_[j];
-    const double ex = b.x_m - a.x_m, ey = b.y_m - a.y_m;
-    const double len2 = ex * ex + ey * ey;
-    const double f = len2 > 0.0 ? std::clamp(((p.x_m - a.x_m) * ex + (p.y_m - a.y_m) * ey) / len2, 0.0, 1.0) : 0.0;
-    const double len = std::sqrt(len2);
+    const std::size_t j = i + 1 < samples_.size() ? i + 1 : 0;
+    const Foot ft = foot_of(samples_, p, i);
+    const double len = std::sqrt(ft.len2);
     PathLocation loc;
     loc.sample = i;
-    loc.station_m = wrap(stations_[i] + f * len);
-    loc.heading_rad = headings_[i] + f * std::remainder(headings_[j] - headings_[i], 2.0 * pi);
-    const double fx = a.x_m + f * ex, fy = a.y_m + f * ey;
+    loc.station_m = wrap(stations_[i] + ft.f * len);
+    loc.heading_rad = headings_[i] + ft.f * std::remainder(headings_[j] - headings_[i], 2.0 * pi);
+    const double fx = ft.a.x_m + ft.f * ft.ex, fy = ft.a.y_m + ft.f * ft.ey;
     const double d = std::hypot(p.x_m - fx, p.y_m - fy);
     // Left of the direction of travel is positive.
-    const double side = len > 0.0 ? ex * (p.y_m - a.y_m) - ey * (p.x_m - a.x_m) : 0.0;
+    const double side = len > 0.0 ? ft.ex * (p.y_m - ft.a.y_m) - ft.ey * (p.x_m - ft.a.x_m) : 0.0;
     loc.offset_m = side >= 0.0 ? d : -d;
     return loc;
-}
-
-double DrivePath::foot_distance2(PlanePoint p, std::size_t i) const {
-    // The same foot as foot_on_segment, without the station, heading and side that only the
-    // nearest segment needs: the search runs this over every candidate segment, every step.
-    const std::size_t m = samples_.size();
-    const std::size_t j = i + 1 < m ? i + 1 : 0;
-    const PlanePoint a = samples_[i], b = samples_[j];
-    const double ex = b.x_m - a.x_m, ey = b.y_m - a.y_m;
-    const double len2 = ex * ex + ey * ey;
-    const double f = len2 > 0.0 ? std::clamp(((p.x_m - a.x_m) * ex + (p.y_m - a.y_m) * ey) / len2, 0.0, 1.0) : 0.0;
-    const double dx = p.x_m - (a.x_m + f * ex), dy = p.y_m - (a.y_m + f * ey);
-    return dx * dx + dy * dy;
 }
 
 PathLocation DrivePath::locate(PlanePoint p) const {
@@ -194,7 +202,7 @@ PathLocation DrivePath::locate(PlanePoint p) const {
     std::size_t best = 0;
     double best_d2 = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < segs; ++i) {
-        const double d2 = foot_distance2(p, i);
+        const double d2 = distance2(samples_, p, i);
         if (d2 < best_d2) {
             best_d2 = d2;
             best = i;
@@ -214,7 +222,7 @@ PathLocation DrivePath::locate(PlanePoint p, std::size_t hint, double window_m) 
         long i = static_cast<long>(std::min(hint, segs - 1)) + k;
         if (closed_) i = ((i % static_cast<long>(segs)) + static_cast<long>(segs)) % static_cast<long>(segs);
         else if (i < 0 || i >= static_cast<long>(segs)) continue;
-        const double d2 = foot_distance2(p, static_cast<std::size_t>(i));
+        const double d2 = distance2(samples_, p, static_cast<std::size_t>(i));
         if (d2 < best_d2) {
             best_d2 = d2;
             best = static_cast<std::size_t>(i);

@@ -76,7 +76,6 @@ public:
 private:
     void build(std::vector<PlanePoint> dense);
     PathLocation foot_on_segment(PlanePoint p, std::size_t i) const;
-    double foot_distance2(PlanePoint p, std::size_t i) const; // squared distance to segment i, m²
     std::vector<PlanePoint> samples_;
     std::vector<double> stations_;   // m
     std::vector<double> headings_;   // rad
