@@ -103,7 +103,8 @@ vde::DriverInputs Autopilot::drive(const vde::VehicleState& s, double dt) {
     in.automatic = true;
     in.auto_clutch = true;
     in.gear = 1;
-    in.steering = std::clamp(delta / lock_rad_, -1.0, 1.0);
+    // A vehicle that cannot steer (a trailer has no lock) is driven straight, not with a NaN.
+    in.steering = lock_rad_ > 0.0 ? std::clamp(delta / lock_rad_, -1.0, 1.0) : 0.0;
     // Speed: proportional with a little integral so the cruise holds on a grade.
     const double error = course_[nearest_].speed_m_s - v;
     speed_integral_ = std::clamp(speed_integral_ + error * dt, -5.0, 5.0);

@@ -7,6 +7,8 @@
 #include <iostream>
 #include <thread>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "drive_app.hpp"
@@ -77,7 +79,10 @@ TEST(DemoDeviceDrive, UnpluggingMidDriveFallsBackToTheKeyboardWithAMessage) {
 
 TEST(DemoDeviceDrive, TheRoadsTorqueReachesTheMotorAndTheHudShowsItClipping) {
     // A map whose full scale (0.5 N·m) a brisk turn exceeds, so the force must clip.
-    const auto map = std::filesystem::temp_directory_path() / "vde_clip_wheel.toml";
+    // A directory of this process's own: parallel test runs must not share the file.
+    const auto dir = std::filesystem::temp_directory_path() / ("vde_clip_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const auto map = dir / "vde_clip_wheel.toml";
     std::ofstream(map) << "[device]\nmatch = \"G29\"\nrange_deg = 900\n[axes.steering]\nindex = 0\n"
                           "[axes.throttle]\nindex = 2\ninvert = true\n"
                           "[force_feedback]\ngain = 1.0\nfull_scale_nm = 0.5\nspring = 0\n";
