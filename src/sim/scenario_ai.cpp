@@ -96,8 +96,11 @@ constexpr double lead_lateral_m = 1.75 + 3.0;
 void ScenarioAiCars::gather() {
     all_.clear();
     all_.push_back(obstacle_of(sim_.state(scripted_), scripted_limits_));
-    for (Car& c : cars_) {
-        const PathObstacle o = obstacle_of(sim_.state(c.id), c.limits);
+    states_.resize(cars_.size());
+    for (std::size_t i = 0; i < cars_.size(); ++i) {
+        Car& c = cars_[i];
+        states_[i] = sim_.state(c.id);
+        const PathObstacle o = obstacle_of(states_[i], c.limits);
         all_.push_back(o);
         const DrivePath& road = roads_[c.road];
         c.on_road = c.on_road_known ? road.locate(o.position, c.on_road.sample, 30.0) : road.locate(o.position);
@@ -124,7 +127,7 @@ void ScenarioAiCars::drive(double dt_s) {
         const bool traffic = std::holds_alternative<TrafficDriver>(c.driver);
         for (std::size_t k = 0; k < cars_.size(); ++k)
             if (k != i && (!traffic || may_lead(c, cars_[k]))) others_.push_back(all_[k + 1]);
-        const VehicleState st = sim_.state(c.id);
+        const VehicleState& st = states_[i];
         const DriverInputs in = std::visit(
             [&](auto& d) {
                 if constexpr (std::is_same_v<std::decay_t<decltype(d)>, PathFollower>) return d.drive(st, dt_s);

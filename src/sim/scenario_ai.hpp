@@ -44,6 +44,7 @@ private:
     std::vector<DrivePath> roads_;
     std::vector<std::string> road_names_;
     std::vector<PathObstacle> all_, others_;
+    std::vector<VehicleState> states_; // the AI cars' before this step, read once for the obstacles and the drivers
     void gather();
     // Whether car k could be what traffic car i follows: on another road, or within its horizon
     // ahead and near its lane. A coarse filter on the road's own stations, with margins, so that
