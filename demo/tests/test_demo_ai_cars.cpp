@@ -18,6 +18,7 @@
 #include "render_target.hpp"
 #include "sound_listener.hpp"
 #include "support/image.hpp"
+#include "support/key_events.hpp"
 #include "support/run.hpp"
 #include "support/xvfb.hpp"
 #include "vde/ai.hpp"
@@ -47,17 +48,7 @@ std::unique_ptr<DriveApp> make_app(bool hide_cars) {
     return std::make_unique<DriveApp>(o, vde::load_world(o.world), std::move(car), meshes);
 }
 
-void tap_key(DriveApp& app, SDL_Scancode sc, Uint16 mod = 0) {
-    for (bool down : {true, false}) {
-        SDL_Event e{};
-        e.type = down ? SDL_KEYDOWN : SDL_KEYUP;
-        e.key.state = down ? SDL_PRESSED : SDL_RELEASED;
-        e.key.keysym.scancode = sc;
-        e.key.keysym.sym = SDL_GetKeyFromScancode(sc);
-        e.key.keysym.mod = mod;
-        app.handle_event(e);
-    }
-}
+using demo_test::tap_key;
 
 class DemoAiCars : public ::testing::Test {
 protected:

@@ -16,6 +16,7 @@
 #include "frame_report.hpp"
 #include "render_target.hpp"
 #include "screenshot.hpp"
+#include "support/key_events.hpp"
 #include "support/xvfb.hpp"
 #include "vde/files.hpp"
 
@@ -61,14 +62,7 @@ protected:
         app_.reset();
         xvfb_.reset();
     }
-    void key(SDL_Scancode sc, bool down) {
-        SDL_Event e{};
-        e.type = down ? SDL_KEYDOWN : SDL_KEYUP;
-        e.key.state = down ? SDL_PRESSED : SDL_RELEASED;
-        e.key.keysym.scancode = sc;
-        e.key.keysym.sym = SDL_GetKeyFromScancode(sc);
-        app_->handle_event(e);
-    }
+    void key(SDL_Scancode sc, bool down) { demo_test::send_key(*app_, sc, down); }
     void tap(SDL_Scancode sc) {
         key(sc, true);
         key(sc, false);

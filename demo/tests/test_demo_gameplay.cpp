@@ -10,6 +10,7 @@
 #include "assist_text.hpp"
 #include "drive_app.hpp"
 #include "render_target.hpp"
+#include "support/key_events.hpp"
 #include "support/xvfb.hpp"
 #include "vde/files.hpp"
 
@@ -95,16 +96,7 @@ protected:
         app_.reset();
         xvfb_.reset();
     }
-    void tap(SDL_Scancode sc) {
-        for (bool down : {true, false}) {
-            SDL_Event e{};
-            e.type = down ? SDL_KEYDOWN : SDL_KEYUP;
-            e.key.state = down ? SDL_PRESSED : SDL_RELEASED;
-            e.key.keysym.scancode = sc;
-            e.key.keysym.sym = SDL_GetKeyFromScancode(sc);
-            app_->handle_event(e);
-        }
-    }
+    void tap(SDL_Scancode sc) { demo_test::tap_key(*app_, sc); }
     std::vector<std::uint8_t> picture() {
         RenderTarget target(width, height);
         app_->render_frame(target);

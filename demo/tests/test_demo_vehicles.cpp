@@ -14,6 +14,7 @@
 #include "car_pose.hpp"
 #include "car_renderable.hpp"
 #include "drive_app.hpp"
+#include "support/key_events.hpp"
 #include "support/xvfb.hpp"
 #include "vde/files.hpp"
 #include "vde/telemetry.hpp"
@@ -67,15 +68,7 @@ protected:
         app_.reset();
         xvfb_.reset();
     }
-    void key(SDL_Scancode sc, bool down, Uint16 mod = 0) {
-        SDL_Event e{};
-        e.type = down ? SDL_KEYDOWN : SDL_KEYUP;
-        e.key.state = down ? SDL_PRESSED : SDL_RELEASED;
-        e.key.keysym.scancode = sc;
-        e.key.keysym.sym = SDL_GetKeyFromScancode(sc);
-        e.key.keysym.mod = mod;
-        app_->handle_event(e);
-    }
+    void key(SDL_Scancode sc, bool down, Uint16 mod = 0) { demo_test::send_key(*app_, sc, down, mod); }
     void tap(SDL_Scancode sc, Uint16 mod = 0) {
         key(sc, true, mod);
         key(sc, false, mod);
