@@ -33,6 +33,31 @@ TEST(OdeChassis, BumpStopsHoldWhenTheCarIsDropped) {
     EXPECT_LT(worst, bound);
 }
 
+TEST(OdeChassis, BumpStopKeepsItsRateAtAnyClosingSpeed) {
+    // ODE caps a contact's push-out at the world's max correcting velocity (1 m/s by default). A
+    // stop modelled as a contact must not be capped, or a fast hit sinks past what its rate allows:
+    // dropped from 0.3 m the front went 35.8 mm into the stop with the cap against 28.9 mm with it
+    // raised. So the depth reached must not depend on the cap at all.
+    auto depth_past_stop = [](double cap_m_s) {
+        const VehicleSettings v = test::shipped_vehicle("corvette_c5");
+        SimulationConfig config;
+        config.contact_max_correcting_vel_m_s = cap_m_s;
+        Simulation sim(test::plane_world(), config);
+        const VehicleId id = sim.add_vehicle(v, {{0, 0, 0.3}, 0});
+        double worst = 0.0;
+        while (sim.time() < 1.5) {
+            sim.step();
+            worst = std::max(worst, sim.state(id).wheels[front_left].suspension_travel_m - v.front_axle().bump_travel_m);
+        }
+        return worst;
+    };
+    const double capped = depth_past_stop(1.0), uncapped = depth_past_stop(1000.0);
+    std::printf("[measured] 0.3 m drop, front past the bump stop: %.2f mm at a 1 m/s cap, %.2f mm at 1000 m/s\n",
+                capped * 1e3, uncapped * 1e3);
+    ASSERT_GT(uncapped, 0.0);
+    EXPECT_NEAR(capped, uncapped, 0.01 * uncapped);
+}
+
 TEST(OdeChassis, WheelsHangAtTheDroopStopInTheAir) {
     const VehicleSettings v = test::shipped_vehicle("audi_tt");
     WorldSettings w = test::plane_world();

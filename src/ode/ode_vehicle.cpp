@@ -10,6 +10,7 @@
 #include "ode/ode_context.hpp"
 #include "ode/phase_timer.hpp"
 #include "ode/suspension_mapping.hpp"
+#include "ode/uncapped_push.hpp"
 #include "ode/vec_math.hpp"
 #include "ode/wheel_contact.hpp"
 
@@ -296,21 +297,20 @@ void OdeVehicle::apply_suspension_limits(const StepEnvironment& env) {
         const double bump = travel - a.bump_travel_m, droop = -a.droop_travel_m - travel;
         if (bump <= 0.0 && droop <= 0.0) continue;
         // A stop is a one-sided contact between wheel and chassis along axis 1, softened like the
-        // suspension itself so it is as stiff as the file says and never explodes.
+        // suspension itself so it is as stiff as the file says and never explodes, and uncapped so
+        // it keeps that rate at any closing speed.
         dVector3 anchor, ax;
         dJointGetHinge2Anchor2(w.joint, anchor);
         dJointGetHinge2Axis1(w.joint, ax);
         dContact c{};
-        c.surface.mode = dContactSoftERP | dContactSoftCFM;
-        const ErpCfm s = spring_damper_to_erp_cfm(a.bump_stop_rate_n_per_m, a.damper_rate_n_s_per_m, env.step_s);
-        c.surface.soft_erp = s.erp;
-        c.surface.soft_cfm = s.cfm;
         c.surface.mu = 0.0;
         for (int k = 0; k < 3; ++k) {
             c.geom.pos[k] = anchor[k];
             c.geom.normal[k] = ax[k];
         }
         c.geom.depth = std::max(bump, droop);
+        const ErpCfm s = spring_damper_to_erp_cfm(a.bump_stop_rate_n_per_m, a.damper_rate_n_s_per_m, env.step_s);
+        set_uncapped_spring_contact(c, s.erp, s.cfm, env.step_s, dWorldGetContactSurfaceLayer(env.world));
         dJointID j = dJointCreateContact(env.world, env.contacts, &c);
         // The contact pushes its first body along the normal: the chassis up in bump, the wheel
         // up (back toward the chassis) at full droop.

@@ -36,7 +36,6 @@ constexpr double world_erp = 0.2;
 // Resting contacts may overlap this much without correction, which keeps a parked car from
 // jittering on its stiff contacts.
 constexpr double surface_layer_m = 0.0005;
-constexpr double max_correcting_vel_m_s = 1.0;
 
 class OdeBackend final : public sim::Backend {
 public:
@@ -132,7 +131,7 @@ OdeBackend::OdeBackend(const WorldSettings& world, const SimulationConfig& confi
     dWorldSetERP(world_, world_erp);
     dWorldSetCFM(world_, world_cfm);
     dWorldSetContactSurfaceLayer(world_, surface_layer_m);
-    dWorldSetContactMaxCorrectingVel(world_, max_correcting_vel_m_s);
+    dWorldSetContactMaxCorrectingVel(world_, config.contact_max_correcting_vel_m_s);
     dWorldSetQuickStepNumIterations(world_, config.solver_iterations);
     dWorldSetAutoDisableFlag(world_, 0);
     space_ = dHashSpaceCreate(nullptr);

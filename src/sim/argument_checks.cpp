@@ -34,6 +34,8 @@ void check_config(const SimulationConfig& c) {
         throw std::invalid_argument("vde::Simulation::Simulation: config.model is not ode or analytic");
     if (c.solver != SolverKind::quickstep && c.solver != SolverKind::dantzig)
         throw std::invalid_argument("vde::Simulation::Simulation: config.solver is not quickstep or dantzig");
+    in_range("Simulation", "config.contact_max_correcting_vel_m_s", c.contact_max_correcting_vel_m_s, 1e-6, 1000.0,
+             " m/s");
     in_range("Simulation", "config.collision_event_impulse_n_s", c.collision_event_impulse_n_s, 0.0, 1e9, " N·s");
 }
 

@@ -72,6 +72,10 @@ struct SimulationConfig {
     // rolling car's 36, the same motion to round-off. true keeps every row, the reference that
     // claim is tested against (ODE only).
     bool keep_saturated_spin_rows = false;
+    // ODE pushes overlapping bodies apart at no more than this speed, m/s, in (0, 1000], so a
+    // deep crash overlap does not fling them. Compliant parts (bump stops) are exempt: their
+    // rate holds at any closing speed.
+    double contact_max_correcting_vel_m_s = 1.0;
     // Time each step's phases (Simulation::step_profile): a few clock reads a step, off by default.
     bool profile_step = false;
 };
