@@ -51,7 +51,8 @@ double Powertrain::road_load_nm() const {
     return wheel_torque_filtered_ - inertia * accel_filtered_ / r;
 }
 
-const WheelArray& Powertrain::step(double dt_s, const DriverInputs& in, const WheelArray& omega, double car_accel_m_s2) {
+const WheelArray& Powertrain::step(double dt_s, const DriverInputs& in, const WheelArray& omega, double car_accel_m_s2,
+                                   double pedal) {
     // A slow filter: the shift decision needs the trend, not the tyre's step-to-step ripple. While
     // the limiter has cut the fuel the wheels get no drive and the car slows: that says nothing
     // about the road, so the estimate holds what it learnt with fuel on.
@@ -66,7 +67,7 @@ const WheelArray& Powertrain::step(double dt_s, const DriverInputs& in, const Wh
         if (in.gear > 0) {
             wanted = gearbox_.gear() > 0 ? gearbox_.gear() : 1;
             if (gearbox_.gear() > 0 && !gearbox_.shifting())
-                wanted = gearbox_.automatic_choice(engine_, engine_omega_, in.throttle, road_load_nm());
+                wanted = gearbox_.automatic_choice(engine_, engine_omega_, pedal, road_load_nm());
         }
         gearbox_.request(wanted);
     } else {

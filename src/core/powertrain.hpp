@@ -28,8 +28,15 @@ public:
     // Advances the engine by dt_s and returns each wheel's drive torque (N·m, positive forward)
     // for wheel spin rates omega (rad/s, positive rolling forward). car_accel_m_s2 is the car's
     // longitudinal acceleration, which the automatic gearbox uses to judge the road load.
-    // The returned array is the powertrain's own and holds until the next step.
-    const WheelArray& step(double dt_s, const DriverInputs& inputs, const WheelArray& omega, double car_accel_m_s2 = 0.0);
+    // The returned array is the powertrain's own and holds until the next step. inputs.throttle
+    // is what reaches the engine (after traction control, governors, damage); pedal is the
+    // driver's own accelerator position, 0..1, which the automatic box reads as a real gearbox
+    // controller reads the pedal sensor: a traction-control cut is not the driver lifting.
+    const WheelArray& step(double dt_s, const DriverInputs& inputs, const WheelArray& omega, double car_accel_m_s2,
+                           double pedal);
+    const WheelArray& step(double dt_s, const DriverInputs& inputs, const WheelArray& omega, double car_accel_m_s2 = 0.0) {
+        return step(dt_s, inputs, omega, car_accel_m_s2, inputs.throttle);
+    }
 
     // Puts the engine at the speed the wheels imply in the current gear (at least idle), as for a
     // car that was already rolling with the clutch closed.

@@ -144,7 +144,7 @@ const std::vector<WheelRequest>& VehicleCore::update(double dt_s, const DriverIn
     in.throttle *= aids_.throttle_scale(dt_s, slip_, powertrain_->torque_share());
     in.throttle = std::min(in.throttle, damage_.throttle_cap());
     powertrain_->set_seized(damage_.engine_seized());
-    const WheelArray& drive = trailer_placeholder_ ? no_drive_ : powertrain_->step(dt_s, in, omega_, car_accel_m_s2);
+    const WheelArray& drive = trailer_placeholder_ ? no_drive_ : powertrain_->step(dt_s, in, omega_, car_accel_m_s2, inputs.throttle);
     brakes_.torques(inputs.brake, inputs.handbrake, aids_.brake_scale(dt_s, slip_), brake_);
     if (assists_->stability_active() || assists_->torque_active()) {
         for (std::size_t i = 0; i < wheels_.size(); ++i) {
