@@ -6,7 +6,7 @@
 #include "compare/load_balance.hpp"
 #include "compare/run_trace.hpp"
 #include "compare/theory.hpp"
-#include "core/tyre_curve.hpp"
+#include "compare/reference_formulas.hpp"
 
 namespace vde::compare {
 
@@ -74,7 +74,7 @@ void braking_experiment(Context& c) {
           "drag adds about 1 %");
     // How close each axle's tyres come to their own peak while braking: −Fx / (μ_peak·f(Fz)·Fz).
     auto utilisation = [&](const Stop& r, double to, bool front) -> std::optional<double> {
-        const core::TyreCurve tyre(front ? v.front_axle().tyre : v.rear_axle().tyre);
+        const TyreSettings& tyre = front ? v.front_axle().tyre : v.rear_axle().tyre;
         const double peak = (front ? v.front_axle().tyre : v.rear_axle().tyre).peak_friction;
         double force = 0.0, limit = 0.0;
         for (std::size_t k = 0; k < r.trace.t.size(); ++k) {
@@ -82,7 +82,7 @@ void braking_experiment(Context& c) {
             for (std::size_t i = front ? 0 : 2; i < (front ? 2u : 4u); ++i) {
                 const WheelState& w = r.trace.states[k].wheels[i];
                 force -= w.longitudinal_force_n;
-                limit += peak * tyre.load_factor(w.normal_load_n) * w.normal_load_n * world.friction_scale;
+                limit += peak * reference::load_factor(tyre, w.normal_load_n) * w.normal_load_n * world.friction_scale;
             }
         }
         if (limit <= 0.0) return std::nullopt;
@@ -104,23 +104,25 @@ void braking_experiment(Context& c) {
     double grip_loss = 0.0;
     {
         auto grip = [&](double front_load) {
-            const core::TyreCurve tf(v.front_axle().tyre), tr(v.rear_axle().tyre);
             const double rear_load = geo.mass_kg * world.gravity_m_s2 - front_load;
-            return 2.0 * (v.front_axle().tyre.peak_friction * tf.load_factor(0.5 * front_load) * 0.5 * front_load +
-                          v.rear_axle().tyre.peak_friction * tr.load_factor(0.5 * rear_load) * 0.5 * rear_load);
+            return 2.0 * (v.front_axle().tyre.peak_friction * reference::load_factor(v.front_axle().tyre, 0.5 * front_load) * 0.5 * front_load +
+                          v.rear_axle().tyre.peak_friction * reference::load_factor(v.rear_axle().tyre, 0.5 * rear_load) * 0.5 * rear_load);
         };
         const double statics = geo.static_load_n[0] + geo.static_load_n[1];
         grip_loss = 1.0 - grip(statics + bo.front_transfer_n) / grip(statics + ba.front_transfer_n);
     }
     {
-        char t[1400];
+        char t[1700];
         std::snprintf(t, sizeof t,
                       "The analytic car stops within a fraction of a per cent of ideal ABS (every tyre at its peak, with "
                       "the weight transfer and load sensitivity): its ABS holds its tyres at %.1f %% (front) and %.1f %% "
-                      "(rear) of their peak. The ODE car's tyres average %.1f %% and %.1f %% of theirs: under ABS they "
-                      "spend more time off the peak. (Its contact limits and its ABS act on the previous step's slip "
-                      "and load, a lag the analytic car's implicit wheel step does not have; that is the likely cause, "
-                      "not yet isolated.) Its "
+                      "(rear) of their peak; the ODE car's tyres %.1f %% and %.1f %% of theirs. The cause is the "
+                      "contact, not the ABS: the ODE contact gives its friction as a coefficient of the normal force "
+                      "(dContactApprox1), and in ODE's Dantzig solve a tyre at a slip past its peak passes only about "
+                      "96 %% of that coefficient times its load (the ABS holds the slip steady at 1.2 times the peak "
+                      "slip in both cars). Limits given as forces from the previous step's load pass 100 %% and stop "
+                      "within 0.2 %% of the closed form, but are not used yet (issue 15). The ABS reads the slip of "
+                      "the step it acts in. Its "
                       "front axle also carries %.0f N more than the analytic car's (a load transfer %.2f times the "
                       "formula's, from the wheels' spin-down, experiment 4), which through load "
                       "sensitivity costs the four tyres about %.1f %% of their grip. Together: %.1f %% less "

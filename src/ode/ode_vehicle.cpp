@@ -61,6 +61,11 @@ struct OdeVehicle::Wheel {
     double mu_long = 0.0;       // the tyre contact's longitudinal friction coefficient, the last step it touched
     int surface = -1;           // under the contact (or the wheel, off the ground), core/surface_lookup.hpp
     SurfaceClass surface_class = SurfaceClass::asphalt;
+    // This step's tyre contact, found before the vehicle core runs (sense_tyre_contacts) so
+    // the aids judge the slip the contact will be built from, not the step before's.
+    std::optional<WheelContact> contact;
+    dGeomID ground = nullptr;   // what the contact is with: the terrain or a ramp
+    double grip_scale = 1.0;    // the surface's and the damage's grip factor at the contact
 };
 
 OdeVehicle::OdeVehicle(const VehicleSettings& settings, const StepEnvironment& env, dSpaceID parent,
@@ -398,11 +403,12 @@ void OdeVehicle::apply_aero(double air_density) {
     }
 }
 
-void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
+void OdeVehicle::sense_tyre_contacts(const StepEnvironment& env) {
     const core::SurfaceLookup& surfaces = env.terrain->surfaces();
     for (int i = 0; i < wheel_count(); ++i) {
         Wheel& w = *wheels_[i];
         w.has_contact_joint = false;
+        w.contact.reset();
         const Vec3 centre = to_vec(dBodyGetPosition(w.body));
         const Vec3 axle_dir = body_axis(w.body, 1);
         // A flat tyre rolls lower on its rim (core/damage.hpp); x − 0 leaves an intact one's radius exact.
@@ -438,8 +444,10 @@ void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
         const Vec3 at = contact ? contact->position : centre;
         w.surface = on_ramp_top ? ramp_surface : surfaces.surface_at(at.x, at.y);
         w.surface_class = surfaces.surface_class(w.surface);
-        const double scale = surfaces.grip_scale(w.surface) * core_->damage().grip_scale(i);
+        w.grip_scale = surfaces.grip_scale(w.surface) * core_->damage().grip_scale(i);
         if (!contact) continue;
+        w.contact = contact;
+        w.ground = ground;
         const Vec3 n = contact->normal;
         w.contact_normal = n;
         w.forward = normalised(cross(axle_dir, n));
@@ -457,13 +465,28 @@ void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
         w.slip_ratio = (omega * radius - vx) / std::max(std::abs(vx), slip_speed_floor_m_s);
         w.slip_angle = -std::atan2(vy, std::max(std::abs(vx), 1e-9));
         if (std::abs(vx) < 1e-9 && std::abs(vy) < 1e-9) w.slip_angle = 0.0;
+        w.has_contact_joint = true; // the joint add_tyre_contacts makes this step
+    }
+}
 
+void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
+    for (int i = 0; i < wheel_count(); ++i) {
+        Wheel& w = *wheels_[i];
+        if (!w.contact) continue;
+        const WheelContact* contact = &*w.contact;
+        const Vec3& n = w.contact_normal;
+        const double scale = w.grip_scale;
+        const double speed = std::abs(dot(to_vec(dBodyGetLinearVel(w.body)), w.forward));
         const core::TyreModel& tyre = core_->tyre(i);
         const double load = std::max(w.load_n, min_load_share * w.static_load_n);
         const core::FrictionLimits lim = tyre.limits(w.slip_ratio, w.slip_angle, load);
-        const double speed = std::abs(vx);
 
         dContact c{};
+        // mu as a coefficient of this step's normal force (dContactApprox1). Known shortfall
+        // (issue 15): a fully sliding tyre passes only about 96 % of mu·N in ODE's Dantzig solve.
+        // Limits given as forces from last step's load reach 100 %, but their explicit load
+        // feedback tipped the cartoon car over in a limit turn and made the saturated-spin-row
+        // shortcut differ beyond round-off, so they are not used yet.
         c.surface.mode = dContactApprox1 | dContactFDir1 | dContactMu2 | dContactSlip1 | dContactSlip2 |
                          dContactSoftERP | dContactSoftCFM;
         c.surface.mu = lim.longitudinal * scale;
@@ -481,11 +504,10 @@ void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
         set_dvec(c.fdir1, w.forward);
         c.geom.depth = contact->depth;
         c.geom.g1 = w.geom;
-        c.geom.g2 = ground;
+        c.geom.g2 = w.ground;
         dJointID j = dJointCreateContact(env.world, env.contacts, &c);
         dJointAttach(j, w.body, nullptr);
         dJointSetFeedback(j, &w.feedback);
-        w.has_contact_joint = true;
     }
 }
 
@@ -517,6 +539,13 @@ void OdeVehicle::add_body_contacts(const StepEnvironment& env) {
 }
 
 void OdeVehicle::prepare_step(const StepEnvironment& env) {
+    {
+        // The tyres' contacts and slips at the state this step starts from: the vehicle core's
+        // aids (ABS, traction control) must judge the slip the contacts are built from. Read a
+        // step late, ABS held the tyres at 96-97 % of their peak instead of the analytic car's 99.7 %.
+        const PhaseTimer timer(env.collision_s);
+        sense_tyre_contacts(env);
+    }
     core_->sense_body(body_sample());
     core_->steer(inputs_, env.step_s);
     for (int i = 0; i < wheel_count(); ++i) {
@@ -531,7 +560,7 @@ void OdeVehicle::prepare_step(const StepEnvironment& env) {
         s.slip_angle_rad = w.has_contact_joint ? w.slip_angle : 0.0;
         s.lateral_force_n = w.has_contact_joint ? w.fy : 0.0;
         s.grip_scale = env.terrain->surfaces().grip_scale(w.surface);
-        s.rolling_resistance = env.terrain->surfaces().rolling_resistance(w.surface); // last step's surface
+        s.rolling_resistance = env.terrain->surfaces().rolling_resistance(w.surface);
     }
     const std::vector<core::WheelRequest>& req =
         core_->update(env.step_s, inputs_, samples_, state_.longitudinal_accel_m_s2);
@@ -544,8 +573,8 @@ void OdeVehicle::prepare_step(const StepEnvironment& env) {
     // The gameplay assists' torque (drift assist, air control, self-righting) acts on the body alone.
     const Vec3& t = core_->body_torque_nm();
     if (t.x != 0.0 || t.y != 0.0 || t.z != 0.0) dBodyAddRelTorque(chassis_, t.x, t.y, t.z);
-    const PhaseTimer timer(env.collision_s);
     add_tyre_contacts(env);
+    const PhaseTimer timer(env.collision_s);
     add_body_contacts(env);
 }
 

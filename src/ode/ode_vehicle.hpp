@@ -89,6 +89,7 @@ private:
     void cancel_anchor_couples();
     void apply_drivetrain_and_brakes(const std::vector<core::WheelRequest>& req, const StepEnvironment& env);
     void apply_aero(double air_density);
+    void sense_tyre_contacts(const StepEnvironment& env);
     void add_tyre_contacts(const StepEnvironment& env);
     void add_body_contacts(const StepEnvironment& env);
     core::BodySample body_sample() const; // the chassis's motion for the gameplay assists
