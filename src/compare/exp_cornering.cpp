@@ -8,7 +8,7 @@
 #include "analytic/steering.hpp"
 #include "compare/experiments.hpp"
 #include "compare/run_trace.hpp"
-#include "core/tyre_curve.hpp"
+#include "compare/reference_formulas.hpp"
 
 namespace vde::compare {
 
@@ -67,13 +67,14 @@ void cornering_experiment(Context& c) {
     // Linear bicycle model: axle cornering stiffnesses at the static loads; understeer gradient
     // K = (M/L)·(c/Cf − b/Cr), b and c the CG's distances to the front and rear axles.
     const double wf = M * g * (v.body.cg_position_m.x - v.rear_axle().position_x_m) / L, wr = M * g - wf;
-    const core::TyreCurve tf(v.front_axle().tyre), tr(v.rear_axle().tyre);
-    const double cf = 2.0 * tf.cornering_stiffness(0.5 * wf), cr = 2.0 * tr.cornering_stiffness(0.5 * wr);
+    const TyreSettings& tf = v.front_axle().tyre;
+    const TyreSettings& tr = v.rear_axle().tyre;
+    const double cf = 2.0 * reference::cornering_stiffness(tf, 0.5 * wf), cr = 2.0 * reference::cornering_stiffness(tr, 0.5 * wr);
     const double b = v.front_axle().position_x_m - v.body.cg_position_m.x, cc = v.body.cg_position_m.x - v.rear_axle().position_x_m;
     const double K = M / L * (cc / cf - b / cr);
     // The friction limit: both axles at their lateral peak (load sensitivity at the static loads).
-    const double limit = (2.0 * v.front_axle().tyre.lateral_peak_friction * tf.load_factor(0.5 * wf) * 0.5 * wf +
-                          2.0 * v.rear_axle().tyre.lateral_peak_friction * tr.load_factor(0.5 * wr) * 0.5 * wr) /
+    const double limit = (2.0 * tf.lateral_peak_friction * reference::load_factor(tf, 0.5 * wf) * 0.5 * wf +
+                          2.0 * tr.lateral_peak_friction * reference::load_factor(tr, 0.5 * wr) * 0.5 * wr) /
                          M * world.friction_scale;
 
     Plot pa, pr;

@@ -240,6 +240,13 @@ std::string compare_markdown(const CompareReport& report, const std::string& ima
          "**closed form** the textbook value from the vehicle file alone. **difference** is each checked value less its "
          "reference; **band** names which values must agree (CF = closed form) and how closely; rows marked *info* are "
          "shown because the values are expected to part, and the explanations below say why.\n\n";
+    o << "**Which closed forms are independent.** The tyre and engine numbers every closed form uses (load "
+         "sensitivity, rolling resistance, slip and cornering stiffness, the full-load torque curve) are read from the "
+         "vehicle file by the references' own formulas (`src/compare/reference_formulas.hpp`), not through "
+         "`core::TyreCurve` or `core::Engine`, so an error there shows as a difference. Not independent: the static "
+         "axle loads and masses (from the analytic model's `make_car_geometry`), the steered wheels' angles in the "
+         "cornering and turning-circle experiments (from the vehicle core's Ackermann geometry), and the suspension "
+         "rig's step response (the quarter-car rig).\n\n";
     o << "**" << report.checks() - report.failures() << " of " << report.checks() << " checks pass.**\n\n";
     std::string current;
     auto table_head = [&] {

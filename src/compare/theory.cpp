@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
-#include "core/engine.hpp"
-#include "core/tyre_curve.hpp"
+#include "compare/reference_formulas.hpp"
 
 namespace vde::compare {
 
@@ -23,8 +23,8 @@ double static_front_load(const VehicleSettings& v, double weight) {
 double rolling_force(const VehicleSettings& v, const WorldSettings& w, double speed, double slope) {
     const double weight = v.body.curb_mass_kg * w.gravity_m_s2 * std::cos(slope);
     const double front = static_front_load(v, weight);
-    const core::TyreCurve tf(v.front_axle().tyre), tr(v.rear_axle().tyre);
-    return tf.rolling_resistance(speed) * front + tr.rolling_resistance(speed) * (weight - front);
+    return reference::rolling_coefficient(v.front_axle().tyre, speed) * front +
+           reference::rolling_coefficient(v.rear_axle().tyre, speed) * (weight - front);
 }
 
 const AxleSettings& driven_axle(const VehicleSettings& v) {
@@ -50,23 +50,21 @@ double driven_static_load(const VehicleSettings& v, double g) {
 double engine_speed(const VehicleSettings& v, int gear, double speed, double force, double g) {
     const AxleSettings& a = driven_axle(v);
     const double load = driven_static_load(v, g);
-    const core::TyreCurve tyre(a.tyre);
     // Slip ratio in the linear region: F / (Cκ of both wheels at their static load).
-    const double slip = force / (2.0 * tyre.longitudinal_stiffness(0.5 * load));
+    const double slip = force / (2.0 * reference::longitudinal_stiffness(a.tyre, 0.5 * load));
     return speed * (1.0 + slip) / a.wheel_radius_m * overall_ratio(v, gear);
 }
 
 double drive_force(const VehicleSettings& v, int gear, double speed, double g) {
-    const core::Engine e(v.engine);
     const double k = overall_ratio(v, gear) * v.transmission.efficiency / driven_axle(v).wheel_radius_m;
     double force = 0.0;
-    for (int i = 0; i < 30; ++i) force = e.full_torque(engine_speed(v, gear, speed, force, g)) * k;
+    for (int i = 0; i < 30; ++i) force = reference::full_load_torque(v.engine, engine_speed(v, gear, speed, force, g)) * k;
     return force;
 }
 
 TopSpeed top_speed(const VehicleSettings& v, const WorldSettings& w) {
     const double g = w.gravity_m_s2;
-    const double redline = core::rpm_to_rad_s(v.engine.redline_rpm);
+    const double redline = v.engine.redline_rpm * std::numbers::pi / 30.0;
     TopSpeed best;
     for (int gear = 1; gear <= static_cast<int>(v.transmission.gear_ratios.size()); ++gear) {
         // Surplus force and engine speed both change monotonically enough over the range a gear
@@ -107,9 +105,8 @@ double free_roll_acceleration(const VehicleSettings& v, const WorldSettings& w, 
 namespace {
 // Σ μ(Fz)·Fz of an axle's two tyres at their peak, for an axle load split evenly.
 double axle_peak_force(const AxleSettings& a, double axle_load, double friction_scale) {
-    const core::TyreCurve tyre(a.tyre);
     const double wheel = 0.5 * std::max(0.0, axle_load);
-    return 2.0 * a.tyre.peak_friction * tyre.load_factor(wheel) * wheel * friction_scale;
+    return 2.0 * a.tyre.peak_friction * reference::load_factor(a.tyre, wheel) * wheel * friction_scale;
 }
 } // namespace
 
