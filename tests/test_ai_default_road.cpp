@@ -2,13 +2,13 @@
 // loop over the east hills), a whole lap at 60 % of each shipped vehicle's own lateral limit,
 // with its cross-track error under the same bound as on the oval.
 //
-// Measured (this test, 2026-12-24): the Corvette 0.300 m, Mini 0.333 m, kart 0.229 m, Dallara F3
-// 0.178 m and cartoon car 0.690 m pass. The other five shipped vehicles do NOT, and are left out
-// here until they do (issue 12 stays open for it): the Audi TT (12.9 m), the Octavia (14.7 m)
-// and both Citaros (24.9 m empty, 34.8 m laden) leave the road over the loop's east hills at
-// 80-113 km/h, because the speed plan knows the road's curvature in plan but not over a crest,
-// where the load and so the grip fall; the Arocs truck does not get up the first climb (7.2 km/h
-// at most in 400 s).
+// Measured (this test, 2026-12-24, with the speed plan scaled by the load the road's vertical
+// curvature leaves): the Corvette 0.247 m, Mini 0.371 m, kart 0.285 m, Dallara F3 0.213 m,
+// cartoon car 0.504 m and Octavia 0.388 m pass. The Octavia left the road by 14.7 m over the east
+// hills' crests before the plan knew them. Still NOT passing, and left out here (issue 12 stays
+// open for it): the Audi TT (3.27 m, was 12.9 m), both Citaros (25.6 m empty, 30.7 m laden, about
+// as before: their fault is not the crests) and the Arocs truck, which does not get up the first
+// climb (7.2 km/h at most in 400 s).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -70,7 +70,7 @@ TEST_P(AiDefaultRoad, LapsTheLoopWithinTheCrossTrackBoundAtSixtyPerCent) {
 }
 
 INSTANTIATE_TEST_SUITE_P(TheVehiclesThatPass, AiDefaultRoad,
-                         ::testing::Values("corvette_c5", "mini_cooper", "kart", "dallara_f3", "cartoon"),
+                         ::testing::Values("corvette_c5", "mini_cooper", "kart", "dallara_f3", "cartoon", "skoda_octavia_combi"),
                          [](const ::testing::TestParamInfo<const char*>& i) { return std::string(i.param); });
 
 } // namespace

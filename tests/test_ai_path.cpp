@@ -1,5 +1,6 @@
 // The AI's path geometry, speed plan and car-following model against closed forms computed here.
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
@@ -63,6 +64,41 @@ TEST(AiPath, SpeedPlanIsTheGripLimitWithBrakingPoints) {
         const double want = std::sqrt(2.0 * s.braking_fraction * mu * 9.81 * d);
         EXPECT_NEAR(plan.speed_at(500.0 - d), want, 0.02 * want) << d;
     }
+}
+
+TEST(AiPath, SpeedPlanLosesGripOverACrestAndGainsItInADip) {
+    // A 40 m ring whose ground rises and falls as z = A·cos(2πs/λ): at s = 0 a crest of vertical
+    // curvature −A(2π/λ)², at s = λ/2 a dip of the opposite sign, level there. The bend limit is
+    // v² = f·a·cos θ / (1/R − f·a·κv/g), and over the crest v² <= f·g·cos θ/|κv| as well.
+    const vde::VehicleSettings car = vde::test::shipped_vehicle("corvette_c5");
+    const vde::VehicleLimits limits = vde::vehicle_limits(car, vde::test::plane_world());
+    const double a = limits.lateral_limit_m_s2, g = limits.gravity_m_s2, f = 0.7, radius = 40.0;
+    vde::SpeedProfileSettings s;
+    s.limit_fraction = f;
+    vde::DrivePath ring(circle_points(radius, 60), 10.0, true);
+    const double wave = ring.length_m() / 2.0, amplitude = 1.5;
+    std::vector<double> z;
+    for (std::size_t k = 0; k < ring.samples().size(); ++k)
+        z.push_back(amplitude * std::cos(2 * pi * ring.sample_station_m(k) / wave));
+    ring.set_heights(z);
+    const vde::SpeedProfile plan(ring, limits, s);
+    // The path takes the second difference over ±w/2 (w = vertical_window_m): for a cosine that is
+    // −2A·(1 − cos(2π(w/2)/λ))/(w/2)², 0.2 % under A·(2π/λ)² here.
+    const double w = vde::DrivePath::vertical_window_m;
+    const double kv = -amplitude * 2.0 * (1.0 - std::cos(2 * pi * (w / 2) / wave)) / ((w / 2) * (w / 2));
+    EXPECT_NEAR(ring.vertical_curvature_at(0.0), kv, 0.02 * std::abs(kv));
+    EXPECT_NEAR(ring.vertical_curvature_at(wave / 2.0), -kv, 0.02 * std::abs(kv));
+    const double crest = std::min(std::sqrt(f * a / (1.0 / radius - f * a * kv / g)), std::sqrt(f * g / -kv));
+    const double dip = std::sqrt(f * a / (1.0 / radius + f * a * kv / g));
+    const double level = std::sqrt(f * a * radius);
+    std::printf("[measured] bend limit: crest %.3f m/s (closed %.3f), dip %.3f (closed %.3f), level %.3f\n",
+                plan.corner_speed_at(0.0), crest, plan.corner_speed_at(wave / 2.0), dip, level);
+    EXPECT_NEAR(plan.corner_speed_at(0.0), crest, 0.02 * crest);
+    EXPECT_NEAR(plan.corner_speed_at(wave / 2.0), dip, 0.02 * dip);
+    EXPECT_LT(crest, level);
+    EXPECT_GT(dip, level);
+    // Heights for the wrong number of samples are refused.
+    EXPECT_THROW(ring.set_heights({0.0, 1.0}), std::invalid_argument);
 }
 
 TEST(AiIdm, EquilibriumGapIsWhereTheModelStopsAccelerating) {

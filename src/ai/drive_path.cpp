@@ -187,6 +187,50 @@ double DrivePath::curvature_at(double station_m) const {
     return curvatures_[q.i] + q.f * (curvatures_[q.j] - curvatures_[q.i]);
 }
 
+void DrivePath::set_heights(const std::vector<double>& heights_m) {
+    const std::size_t m = samples_.size();
+    if (heights_m.size() != m)
+        throw std::invalid_argument("DrivePath::set_heights: " + std::to_string(heights_m.size()) + " heights for " +
+                                    std::to_string(m) + " samples");
+    for (double z : heights_m)
+        if (!std::isfinite(z)) throw std::invalid_argument("DrivePath::set_heights: a height is not finite");
+    heights_ = heights_m;
+    // Central differences over half the window each side: a triangulated ground's slope steps
+    // at every triangle edge, and a body spanning a wheelbase follows the mean of it.
+    const double step = closed_ ? length_m_ / static_cast<double>(m) : length_m_ / static_cast<double>(m - 1);
+    const long half = std::max(1L, std::lround(0.5 * vertical_window_m / step));
+    auto z = [&](long k) {
+        const long n = static_cast<long>(m);
+        if (closed_) return heights_[static_cast<std::size_t>(((k % n) + n) % n)];
+        return heights_[static_cast<std::size_t>(std::clamp(k, 0L, n - 1))];
+    };
+    grades_.assign(m, 0.0);
+    vertical_curvatures_.assign(m, 0.0);
+    for (std::size_t i = 0; i < m; ++i) {
+        const long k = static_cast<long>(i);
+        // An open path's ends use the window they have.
+        const long lo = closed_ ? k - half : std::max(0L, k - half);
+        const long hi = closed_ ? k + half : std::min(static_cast<long>(m) - 1, k + half);
+        const double back = static_cast<double>(k - lo) * step, ahead = static_cast<double>(hi - k) * step;
+        if (back + ahead <= 0.0) continue;
+        grades_[i] = (z(hi) - z(lo)) / (back + ahead);
+        if (back > 0.0 && ahead > 0.0)
+            vertical_curvatures_[i] = 2.0 * ((z(hi) - z(k)) / ahead - (z(k) - z(lo)) / back) / (back + ahead);
+    }
+}
+
+double DrivePath::grade_at(double station_m) const {
+    if (heights_.empty()) return 0.0;
+    const Place q = place(*this, station_m);
+    return grades_[q.i] + q.f * (grades_[q.j] - grades_[q.i]);
+}
+
+double DrivePath::vertical_curvature_at(double station_m) const {
+    if (heights_.empty()) return 0.0;
+    const Place q = place(*this, station_m);
+    return vertical_curvatures_[q.i] + q.f * (vertical_curvatures_[q.j] - vertical_curvatures_[q.i]);
+}
+
 PathLocation DrivePath::foot_on_segment(PlanePoint p, std::size_t i) const {
     const Foot ft = foot_of(samples_, p, i);
     const double len = std::sqrt(ft.len2);

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "core/height_grid.hpp"
 #include "core/road_spline.hpp"
 #include "vde/ai.hpp"
 
@@ -20,7 +21,18 @@ DrivePath road_path(const WorldSettings& world, const std::string& road_name) {
             const PlanePoint& b = points.back();
             if (a.x_m == b.x_m && a.y_m == b.y_m) points.pop_back();
         }
-        return DrivePath(points, r.width_m, r.closed);
+        DrivePath path(points, r.width_m, r.closed);
+        // The heights the road was pressed to: what the speed plan's crests and dips come from.
+        std::vector<double> heights;
+        heights.reserve(path.samples().size());
+        if (world.kind == TerrainKind::flat_plane) {
+            for (const PlanePoint& p : path.samples()) heights.push_back(world.base_height_m + world.slope_grade * p.x_m);
+        } else {
+            const core::HeightGrid grid = core::HeightGrid::from_world(world);
+            for (const PlanePoint& p : path.samples()) heights.push_back(grid.height(p.x_m, p.y_m));
+        }
+        path.set_heights(heights);
+        return path;
     }
     std::string names;
     for (const Road& r : world.roads) names += (names.empty() ? "\"" : ", \"") + r.name + "\"";

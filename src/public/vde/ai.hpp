@@ -70,8 +70,20 @@ public:
     // alias; without it, the whole path.
     PathLocation locate(PlanePoint p) const;
     PathLocation locate(PlanePoint p, std::size_t hint, double window_m = 60.0) const;
-    // The same path shifted sideways by offset_m (left positive), e.g. a lane, m.
+    // The same path shifted sideways by offset_m (left positive), e.g. a lane, m. The copy has
+    // no heights.
     DrivePath offset(double offset_m) const;
+
+    // The ground's height under each sample (samples().size() of them, finite, m), for a speed
+    // plan that knows crests and dips; std::invalid_argument otherwise. road_path sets them.
+    void set_heights(const std::vector<double>& heights_m);
+    bool has_heights() const { return !heights_.empty(); }
+    // Along the path: dz/ds (dimensionless) and the vertical curvature d²z/ds² over the
+    // vertical_window_m around the station (1/m; negative over a crest, positive in a dip).
+    // Both 0 without heights.
+    double grade_at(double station_m) const;
+    double vertical_curvature_at(double station_m) const;
+    static constexpr double vertical_window_m = 10.0; // a long wheelbase: what a car's body follows, m
 
 private:
     void build(std::vector<PlanePoint> dense);
@@ -81,6 +93,9 @@ private:
     std::vector<double> headings_;   // rad
     std::vector<double> curvatures_; // 1/m
     std::vector<double> heading_steps_; // remainder(heading[i + 1] − heading[i], 2π), rad
+    std::vector<double> heights_;        // ground under each sample, m (empty: unknown)
+    std::vector<double> grades_;         // dz/ds at each sample, dimensionless
+    std::vector<double> vertical_curvatures_; // d²z/ds² at each sample, 1/m
     double longest_segment_m_ = 0.0; // the longest chord between consecutive samples, m
     double width_m_ = 0.0;
     double length_m_ = 0.0;
@@ -130,7 +145,10 @@ struct SpeedProfileSettings {
 // issue's mu·g with the vehicle's own mu), with acceleration out of bends within the friction
 // circle, v(s + ds)² <= v(s)² + 2·f·sqrt(a_lim² - (v²·kappa)²)·ds, and braking points,
 // v(s)² <= v(s + ds)² + 2·b·ds, b = braking_fraction·a_lim. A closed path wraps around; an open
-// one ends at rest.
+// one ends at rest. On a path with heights each limit is scaled by the load share
+// n(v) = cos θ + v²·κv/g the grade θ and the vertical curvature κv leave, so the bend limit is
+// v² = f·a_lim·cos θ / (|kappa| − f·a_lim·κv/g), and over a crest v² <= f·g·cos θ / |κv| keeps
+// 1 − f of the weight on the tyres.
 class SpeedProfile {
 public:
     SpeedProfile() = default;
