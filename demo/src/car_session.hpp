@@ -54,6 +54,7 @@ public:
     // Forgets the collisions of the last frame: the steps after this one collect a frame's worth.
     void begin_frame() { frame_collisions_.clear(); }
     const std::vector<TimedCollision>& frame_collisions() const { return frame_collisions_; }
+    vde::VehicleId player_id() const { return id_; } // the player's car in the simulation
     const CarSnapshot& previous() const { return previous_; }
     const CarSnapshot& current() const { return current_; }
     CarSnapshot interpolated(double alpha) const { return interpolate(previous_, current_, alpha); }

@@ -199,14 +199,24 @@ DeviceChannels DeviceInput::read(double car_lock_rad) const {
 }
 
 void DeviceInput::feed_force(double torque_nm, double speed_m_s, bool paused) {
+    ForceFeedbackCar car;
+    car.steering_torque_nm = torque_nm;
+    car.speed_m_s = speed_m_s;
+    feed_force(car, paused);
+}
+
+void DeviceInput::feed_force(const ForceFeedbackCar& car, bool paused) {
     // Joystick state (the wheel's angle) is read here on the main thread; the motor's thread gets
     // plain numbers only.
     for (const auto& d : devices_) {
         if (!d->ffb) continue;
         const DeviceMap& m = *d->map;
         ForceFeedbackTarget t;
-        t.steering_torque_nm = torque_nm;
-        t.speed_m_s = speed_m_s;
+        t.steering_torque_nm = car.steering_torque_nm;
+        t.speed_m_s = car.speed_m_s;
+        t.texture_roughness = car.texture_roughness;
+        t.texture_wavelength_m = car.texture_wavelength_m;
+        if (car.jolt_dv_m_s != 0.0 && !paused) d->ffb->jolt(car.jolt_dv_m_s);
         t.wheel_angle_rad =
             d->has(m.steering) ? wheel_angle_rad(centred_value(d->axis(m.steering), m.steering), m.range_deg) : 0.0;
         t.half_range_rad = 0.5 * m.range_deg * std::numbers::pi / 180.0;

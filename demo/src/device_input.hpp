@@ -15,6 +15,7 @@
 
 #include "device_map.hpp"
 #include "force_feedback.hpp"
+#include "force_feedback_inputs.hpp"
 #include "keyboard.hpp"
 
 namespace drive {
@@ -49,6 +50,8 @@ public:
     DeviceChannels read(double car_lock_rad) const;
     // Tells the force feedback what the car does (no-op without a force-feedback wheel).
     void feed_force(double steering_torque_nm, double speed_m_s, bool paused);
+    // The same with the road texture and this frame's jolts (force_feedback_inputs.hpp).
+    void feed_force(const ForceFeedbackCar& car, bool paused);
     bool force_clipping() const;
     bool has_force_feedback() const;
     // For devices plugged in from now on (tests put a recording motor here).

@@ -395,7 +395,16 @@ void DriveApp::advance(double frame_s) {
     const bool running = session_->current().state.engine_running;
     if (engine_was_running_ && !running) set_message("engine stalled: hold E with the clutch pressed (or in neutral) to restart");
     engine_was_running_ = running;
-    if (devices_) devices_->feed_force(shown_.state.steering_torque_nm, shown_.state.forward_speed_m_s, paused_);
+    if (devices_) {
+        // The jolts come from every physics step of the frame; the texture from the state it shows.
+        const vde::VehicleSettings& car = session_->vehicle();
+        const auto& col = car.steering.column;
+        std::vector<vde::CollisionEvent> hits;
+        for (const TimedCollision& c : session_->frame_collisions()) hits.push_back(c.event);
+        devices_->feed_force(force_feedback_car(shown_.state, hits, session_->player_id(), car.body.curb_mass_kg,
+                                                col ? col->mechanical_trail_m : 0.0, col ? col->scrub_radius_m : 0.0),
+                             paused_);
+    }
 
     // Listeners (the engine sound) hear the state the frame shows.
     if (!paused_)
