@@ -160,7 +160,8 @@ AxisSpec read_axis(const std::string& file, const toml::table& t, const std::str
 
 ForceFeedbackSettings read_force_feedback(const std::string& file, const toml::table& t) {
     const Reader r(file, t, "force_feedback");
-    r.only({"gain", "full_scale_nm", "spring", "spring_fade_m_s", "smoothing_s", "invert"});
+    r.only({"gain", "full_scale_nm", "spring", "spring_fade_m_s", "smoothing_s", "invert", "texture_gain",
+            "texture_full_speed_m_s", "texture_max_hz", "jolt_gain", "jolt_decay_s", "max_level"});
     ForceFeedbackSettings s;
     s.gain = r.number("gain", 0.0, 1.0, "").value_or(s.gain);
     s.full_scale_nm = r.number("full_scale_nm", 0.5, 100.0, " N·m").value_or(s.full_scale_nm);
@@ -168,6 +169,12 @@ ForceFeedbackSettings read_force_feedback(const std::string& file, const toml::t
     s.spring_fade_m_s = r.number("spring_fade_m_s", 0.0, 30.0, " m/s").value_or(s.spring_fade_m_s);
     s.smoothing_s = r.number("smoothing_s", 0.0, 0.5, " s").value_or(s.smoothing_s);
     s.invert = r.boolean("invert").value_or(false);
+    s.texture_gain = r.number("texture_gain", 0.0, 1.0, "").value_or(s.texture_gain);
+    s.texture_full_speed_m_s = r.number("texture_full_speed_m_s", 0.0, 100.0, " m/s").value_or(s.texture_full_speed_m_s);
+    s.texture_max_hz = r.number("texture_max_hz", 1.0, 100.0, " Hz").value_or(s.texture_max_hz);
+    s.jolt_gain = r.number("jolt_gain", 0.0, 10.0, " per m/s").value_or(s.jolt_gain);
+    s.jolt_decay_s = r.number("jolt_decay_s", 0.0, 1.0, " s").value_or(s.jolt_decay_s);
+    s.max_level = r.number("max_level", 0.05, 1.0, "").value_or(s.max_level);
     return s;
 }
 
@@ -268,6 +275,62 @@ DeviceMap load_device_map(const std::string& path) {
     }
     if (const toml::table* f = top.table("force_feedback")) m.force_feedback = read_force_feedback(path, *f);
     return m;
+}
+
+namespace {
+
+std::string toml_string(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        if (static_cast<unsigned char>(c) < 0x20) continue; // a device name has no control characters worth keeping
+        out += c;
+    }
+    return out + "\"";
+}
+
+void write_axis(std::ostringstream& o, const char* name, const AxisSpec& a) {
+    if (!a.mapped()) return;
+    o << "\n[axes." << name << "]\nindex = " << a.index << "\nraw_min = " << a.raw_min << "\nraw_max = " << a.raw_max
+      << "\ninvert = " << (a.invert ? "true" : "false") << "\ndead_zone = " << a.dead_zone << "\ncurve = " << a.curve
+      << "\n";
+}
+
+} // namespace
+
+std::string device_map_toml(const DeviceMap& m) {
+    std::ostringstream o;
+    o.precision(17); // every double reads back to the same bits
+    o << "[device]\nname = " << toml_string(m.name) << "\n";
+    if (!m.match.empty()) {
+        o << "match = [";
+        for (std::size_t i = 0; i < m.match.size(); ++i) o << (i ? ", " : "") << toml_string(m.match[i]);
+        o << "]\n";
+    }
+    o << "range_deg = " << m.range_deg << "\n";
+    write_axis(o, "steering", m.steering);
+    write_axis(o, "throttle", m.throttle);
+    write_axis(o, "brake", m.brake);
+    write_axis(o, "clutch", m.clutch);
+    write_axis(o, "handbrake", m.handbrake);
+    write_axis(o, "pedals", m.pedals);
+    if (m.handbrake_button >= 0 || m.clutch_button >= 0 || !m.buttons.empty()) {
+        o << "\n[buttons]\n";
+        if (m.handbrake_button >= 0) o << "handbrake = " << m.handbrake_button << "\n";
+        if (m.clutch_button >= 0) o << "clutch = " << m.clutch_button << "\n";
+        for (const ButtonBinding& b : m.buttons)
+            for (const auto& [n, a] : action_names())
+                if (a == b.action) o << n << " = " << b.button << "\n";
+    }
+    if (const auto& f = m.force_feedback) {
+        o << "\n[force_feedback]\ngain = " << f->gain << "\nfull_scale_nm = " << f->full_scale_nm << "\nspring = " << f->spring
+          << "\nspring_fade_m_s = " << f->spring_fade_m_s << "\nsmoothing_s = " << f->smoothing_s
+          << "\ninvert = " << (f->invert ? "true" : "false") << "\ntexture_gain = " << f->texture_gain
+          << "\ntexture_full_speed_m_s = " << f->texture_full_speed_m_s << "\ntexture_max_hz = " << f->texture_max_hz
+          << "\njolt_gain = " << f->jolt_gain << "\njolt_decay_s = " << f->jolt_decay_s << "\nmax_level = " << f->max_level
+          << "\n";
+    }
+    return o.str();
 }
 
 std::string shipped_device_map_dir() {

@@ -38,6 +38,9 @@ struct DeviceMap {
 
 // Reads and checks a mapping file. Throws vde::FileError.
 DeviceMap load_device_map(const std::string& path);
+// The map as a mapping file's text, every field written (load_device_map reads it back to the
+// same map): what the calibration writes.
+std::string device_map_toml(const DeviceMap& map);
 
 // The maps shipped in demo/devices/ (every *.toml, sorted by name), for picking one by device
 // name. A broken shipped map throws: it is a bug of the tree, not of the user.

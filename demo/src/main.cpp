@@ -8,6 +8,7 @@
 #include <iostream>
 #include <optional>
 
+#include "calibration.hpp"
 #include "car_meshes.hpp"
 #include "device_map.hpp"
 #include "drive_app.hpp"
@@ -19,6 +20,7 @@
 int main(int argc, char** argv) {
     drive::Options options;
     if (const auto code = drive::parse_options(argc, argv, options)) return *code;
+    if (!options.calibrate.empty()) return drive::run_calibration(options.calibrate, options.device_map);
 
     vde::WorldSettings world;
     vde::VehicleSettings car;

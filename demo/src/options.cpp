@@ -46,6 +46,10 @@ std::optional<int> parse_options(int argc, char** argv, Options& o) {
                    "Mapping file for a wheel or pedals (TOML, docs/input.md); without it, a map from demo/devices/ "
                    "is picked by the device's name");
     app.add_flag("--no-devices", o.no_devices, "Keyboard only: ignore gamepads, wheels and pedals");
+    app.add_option("--calibrate", o.calibrate,
+                   "Calibrate the plugged-in wheel on the console (each axis's range and whether it is inverted) "
+                   "and write its mapping file here; --device-map gives the map to start from (buttons, dead "
+                   "zones, force feedback)");
     app.add_flag("--hide-car", o.hide_car, "Draw everything but the cars, the AI's too (to compare pictures with and without them)");
     app.add_option("--ai,--ai-cars", o.ai_cars, "AI cars driving the world's road (N adds one, Shift+N removes one)")
         ->check(CLI::Range(0, max_ai_cars));

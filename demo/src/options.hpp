@@ -24,6 +24,7 @@ struct Options {
     bool debug_lines = false, collision_shapes = false, wireframe = false, tuning = false, key_help = false;
     std::string device_map; // --device-map: a wheel's mapping file (docs/input.md); else shipped maps by name
     bool no_devices = false; // --no-devices: keyboard only (headless runs never read devices)
+    std::string calibrate;   // --calibrate OUT: record a wheel's axes and write its mapping file (no window)
     double start_x_m = 0.0, start_y_m = 0.0, start_yaw_deg = 90.0; // the origin, facing north
     int ai_cars = 0; // --ai-cars: AI cars on the world's first road (issue 12)
     int race_laps = 0;   // --race LAPS: a race of the player and the --ai cars on the world's closed road (issue 12)
