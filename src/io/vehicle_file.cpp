@@ -441,6 +441,28 @@ void check_column(const Locator& at, const SteeringColumnSettings& c, double loc
     check_angle(at, p + "kingpin_inclination", c.kingpin_inclination_rad, closed(0, 20), "kingpin inclination");
     check(at, p + "scrub_radius_m", c.scrub_radius_m, closed(-0.1, 0.15), "scrub radius (m; positive outboard)");
     check(at, p + "assist", c.assist, closed(0, 0.95), "power-assist share of the rack torque");
+    if (c.ratio_on_centre == 0.0 && c.ratio_transition_rad == 0.0) return; // constant ratio
+    if (c.ratio_on_centre == 0.0)
+        at.fail(at.angle_key(p + "ratio_transition"),
+                "a variable ratio needs both keys: expected " + p + "ratio_on_centre beside it");
+    if (c.ratio_transition_rad == 0.0)
+        at.fail(p + "ratio_on_centre", "a variable ratio needs both keys: expected " + p +
+                                           "ratio_transition_deg (or _rad) beside it");
+    check(at, p + "ratio_on_centre", c.ratio_on_centre, closed(1, 50),
+          "on-centre steering ratio (steering-wheel angle per road-wheel angle, dimensionless)");
+    check_angle(at, p + "ratio_transition", c.ratio_transition_rad,
+                above(0, c.steering_wheel_lock_rad * kDegPerRad),
+                "steering-wheel angle where the ratio reaches its at-lock value (deg; at most steering_wheel_lock)");
+    // The at-lock ratio follows from the lock angles; it must come out as a real steering's.
+    const double g = core::variable_ratio_gain_at_lock(lock_rad, c.steering_wheel_lock_rad, c.ratio_on_centre,
+                                                       c.ratio_transition_rad);
+    const double overall = c.steering_wheel_lock_rad / lock_rad;
+    if (!(g > 0.0) || 1.0 / g < 1.0 || 1.0 / g > 50.0)
+        at.fail(p + "ratio_on_centre",
+                "value " + fmt(c.ratio_on_centre) + " with this transition leaves a ratio at lock of " +
+                    (g > 0.0 ? fmt(1.0 / g) : std::string("none (the centre alone turns the wheels past the lock)")) +
+                    ": expected the at-lock ratio in [1, 50]; the constant overall ratio is " + fmt(overall) +
+                    ", so keep ratio_on_centre nearer it or shorten ratio_transition");
 }
 
 // A trailer (docs/vehicle-format.md#towing): no axle driven or steered, brakes only with a
@@ -1060,6 +1082,10 @@ VehicleSettings load_vehicle(const std::string& path, const FileOverrides& overr
             col.kingpin_inclination_rad = angle(c, at, "kingpin_inclination");
             col.scrub_radius_m = number(c, at, "scrub_radius_m");
             col.assist = number(c, at, "assist");
+            // The variable ratio is optional: both keys or neither (check_column says which is missing).
+            if (c.has("ratio_on_centre")) col.ratio_on_centre = number(c, at, "ratio_on_centre");
+            if (c.has("ratio_transition_deg") || c.has("ratio_transition_rad"))
+                col.ratio_transition_rad = angle(c, at, "ratio_transition");
             c.finish();
             s.steering.column = col;
         }

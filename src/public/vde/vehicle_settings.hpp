@@ -198,6 +198,13 @@ struct SteeringColumnSettings {
     double scrub_radius_m = 0.0;        // steering axis to contact-patch centre at the ground, positive outboard, m
     // Share of the rack torque the power steering carries; the driver feels the rest, dimensionless
     double assist = 0.0;
+    // Variable ratio (optional; 0 = the constant overall ratio steering_wheel_lock_rad /
+    // lock_angle_rad). The local ratio dθ/dδ at the centre, steering-wheel rad per road-wheel rad,
+    // dimensionless; the road wheels' gain dδ/dθ = 1/ratio then blends linearly to its at-lock
+    // value by ratio_transition_rad and stays there, the at-lock value being the one that still
+    // reaches lock_angle_rad at steering_wheel_lock_rad (so the turning circle is unchanged).
+    double ratio_on_centre = 0.0;
+    double ratio_transition_rad = 0.0; // steering-wheel angle where the blend ends, rad
 };
 
 struct SteeringSettings {
