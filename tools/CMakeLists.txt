@@ -27,3 +27,19 @@ add_custom_target(vde_car_meshes
   DEPENDS make_car_meshes
   COMMENT "Regenerating vehicles/meshes/*.obj and *.mtl"
   VERBATIM)
+
+# steering_feel_plot writes docs/input.md's plot of the steering-wheel torque against lateral
+# acceleration for every vehicles/*.toml (and prints the table beside it); it uses libvde's
+# SVG writer (src/compare, in vde_bench):
+#   cmake --build build --target vde_steering_feel_plot
+add_executable(steering_feel_plot steering_feel_plot.cpp)
+target_include_directories(steering_feel_plot PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(steering_feel_plot PRIVATE vde_bench vde)
+vde_warnings(steering_feel_plot)
+
+file(GLOB VDE_SHIPPED_VEHICLES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/vehicles/*.toml)
+add_custom_target(vde_steering_feel_plot
+  COMMAND steering_feel_plot ${PROJECT_SOURCE_DIR}/docs/img/steering_torque_vs_ay.svg ${VDE_SHIPPED_VEHICLES}
+  DEPENDS steering_feel_plot
+  COMMENT "Regenerating docs/img/steering_torque_vs_ay.svg (the table goes to stdout)"
+  VERBATIM)
