@@ -1,10 +1,13 @@
 // A wheel in the real app loop (a window on a private Xvfb): plugging it in is announced, its
 // pedals drive the car, and pulling it out mid-drive leaves the keyboard driving, with a message.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <iostream>
+#include <numbers>
 #include <thread>
 
 #include <unistd.h>
@@ -158,6 +161,86 @@ TEST(DemoDeviceDrive, TheRoadsTorqueReachesTheMotorAndTheHudShowsItClipping) {
         }
     std::cout << "FORCE CLIPPING label: " << red << " of " << total << " pixels red\n";
     EXPECT_GT(red, total / 2); // the rest is the white text
+    SDL_JoystickClose(j);
+    app.reset();
+}
+
+// The app feeds the road texture: the Corvette on the countryside's gravel patch (x 40..130 m,
+// y -130..-70 m), a map that plays the texture only (gain 0, no spring). After the drive the
+// last target stands, so the motor's last 50 levels are the sine of that state:
+// texture_gain · roughness · min(1, v / 10 m/s) at min(v / 0.5 m, 40 Hz).
+TEST(DemoDeviceDrive, TheGravelUnderTheFrontWheelsReachesTheMotorAsTexture) {
+    const auto dir = std::filesystem::temp_directory_path() / ("vde_texture_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const auto map = dir / "vde_texture_wheel.toml";
+    std::ofstream(map) << "[device]\nmatch = \"G29\"\nrange_deg = 900\n[axes.steering]\nindex = 0\n"
+                          "[axes.throttle]\nindex = 2\ninvert = true\n"
+                          "[force_feedback]\ngain = 0\nspring = 0\ntexture_gain = 0.3\ntexture_full_speed_m_s = 10\n"
+                          "texture_max_hz = 40\n";
+    demo_test::Xvfb xvfb;
+    Options o;
+    o.vehicle = VDE_SOURCE_DIR "/vehicles/corvette_c5.toml";
+    o.world = VDE_SOURCE_DIR "/worlds/countryside.toml";
+    o.start_x_m = 85.0;
+    o.start_y_m = -125.0;
+    o.start_yaw_deg = 90.0; // north, along the patch
+    o.width = 320;
+    o.height = 180;
+    o.device_map = map.string();
+    vde::VehicleSettings car = vde::load_vehicle(o.vehicle);
+    const CarMeshes meshes = load_car_meshes(car);
+    auto app = std::make_unique<DriveApp>(o, vde::load_world(o.world), std::move(car), meshes);
+    auto record = std::make_shared<HapticRecord>();
+    app->devices()->set_haptic_factory([record](SDL_Joystick*, std::string*) -> std::unique_ptr<HapticOutput> {
+        return std::make_unique<RecordingHaptic>(record);
+    });
+    auto pump = [&] {
+        SDL_Event e;
+        SDL_PumpEvents();
+        while (SDL_PollEvent(&e)) app->handle_event(e);
+    };
+    SDL_VirtualJoystickDesc d{};
+    d.version = SDL_VIRTUAL_JOYSTICK_DESC_VERSION;
+    d.type = SDL_JOYSTICK_TYPE_WHEEL;
+    d.naxes = 3;
+    d.nbuttons = 8;
+    d.name = "Logitech G29 Driving Force Racing Wheel";
+    const int index = SDL_JoystickAttachVirtualEx(&d);
+    ASSERT_GE(index, 0) << SDL_GetError();
+    pump();
+    SDL_Joystick* j = SDL_JoystickOpen(index);
+    ASSERT_NE(j, nullptr);
+    SDL_JoystickSetVirtualAxis(j, 0, 0);
+    SDL_JoystickSetVirtualAxis(j, 2, -32768); // throttle floored
+    pump();
+    for (int i = 0; i < 120; ++i) app->advance(1.0 / 60.0); // 2 s
+    std::this_thread::sleep_for(std::chrono::milliseconds(400)); // 80 levels of the last target
+    const vde::VehicleState& s = app->session().current().state;
+    const vde::VehicleState& p = app->session().previous().state;
+    ASSERT_EQ(s.wheels[0].surface_class, vde::SurfaceClass::gravel);
+    ASSERT_EQ(s.wheels[1].surface_class, vde::SurfaceClass::gravel);
+    ASSERT_TRUE(s.wheels[0].in_contact && s.wheels[1].in_contact);
+    // The frame showed a state between the last two steps: bounds from both.
+    const double v_lo = std::min(p.forward_speed_m_s, s.forward_speed_m_s);
+    const double v_hi = std::max(p.forward_speed_m_s, s.forward_speed_m_s);
+    const double amp_lo = 0.3 * std::min(1.0, v_lo / 10.0), amp_hi = 0.3 * std::min(1.0, v_hi / 10.0);
+    const double hz = std::min(0.5 * (v_lo + v_hi) / 0.5, 40.0);
+    const std::vector<RecordedLevel> levels = record->copy();
+    ASSERT_GE(levels.size(), 60u);
+    double peak = 0.0;
+    int crossings = 0;
+    const std::size_t first = levels.size() - 50;
+    for (std::size_t k = first; k < levels.size(); ++k) {
+        peak = std::max(peak, std::abs(levels[k].level));
+        if (k > first && (levels[k - 1].level < 0.0) != (levels[k].level < 0.0)) ++crossings;
+    }
+    const double measured_hz = crossings / 2.0 / (49 * 0.005);
+    std::cout << "[measured] on gravel at " << s.forward_speed_m_s << " m/s: peak " << peak << " (amplitude " << amp_lo
+              << ".." << amp_hi << "), " << measured_hz << " Hz (" << hz << ")\n";
+    // At most 40 Hz, a 200 Hz loop has 5 samples a cycle: the largest lies within 36° of a peak.
+    EXPECT_LE(peak, amp_hi + 1e-9);
+    EXPECT_GE(peak, std::cos(std::numbers::pi / 5.0) * amp_lo - 1e-9);
+    EXPECT_NEAR(measured_hz, hz, 1.0 / (2.0 * 49 * 0.005) + 1e-9) << "within one crossing";
     SDL_JoystickClose(j);
     app.reset();
 }
