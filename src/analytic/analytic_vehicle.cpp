@@ -127,6 +127,18 @@ void AnalyticVehicle::step() {
     core_->sense_body(body);
     core_->steer(inputs_, h);
     for (std::size_t i = 0; i < 4; ++i) steer_[i] = core_->requests()[i].steer_rad;
+    // The suspension's compliance and roll steer, from the last step's lateral forces and travel
+    // (samples_ still holds the step before's, so they are refreshed here).
+    if (compliance_.active()) {
+        std::array<core::WheelSample, 4> last = samples_;
+        for (std::size_t i = 0; i < 4; ++i) {
+            last[i].lateral_force_n = fy_[i];
+            last[i].travel_m = suspension_.travel(static_cast<int>(i));
+        }
+        std::array<double, 4> extra{};
+        compliance_.angles(last, extra);
+        for (std::size_t i = 0; i < 4; ++i) steer_[i] += extra[i];
+    }
 
     // Loads from the weight-transfer formulas with the ground forces of the last step, plus each
     // axle's aerodynamic downforce at the last step's speed, shared by its two wheels.

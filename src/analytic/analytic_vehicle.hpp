@@ -11,6 +11,7 @@
 #include "analytic/car_geometry.hpp"
 #include "analytic/ground.hpp"
 #include "analytic/suspension.hpp"
+#include "core/compliance_steer.hpp"
 #include "core/vehicle_core.hpp"
 #include "vde/driver_inputs.hpp"
 #include "vde/vehicle_settings.hpp"
@@ -68,6 +69,8 @@ private:
     CarGeometry geo_;
     std::unique_ptr<core::VehicleCore> core_;
     std::array<core::WheelSample, 4> samples_{};
+    // Compliance and roll steer from the file (core/compliance_steer.hpp), added to the linkage's angles.
+    core::ComplianceSteer compliance_{settings_};
     Suspension suspension_;
     DriverInputs inputs_;
 

@@ -46,6 +46,7 @@ struct ManeuverArgs {
     std::string model = "ode";
     double skidpad_diameter_m = 91.44; // the skidpad's circle, m
     double skidpad_max_g = 1.6;        // where the skidpad's ramp ends, g
+    double understeer_radius_m = 100.0; // the understeer maneuver's circle, m
     double barrier_speed_kmh = 56.0;   // the barrier's impact speed, km/h
     std::string trailer; // snaking: the trailer's vehicle file
     bool json = false;

@@ -56,7 +56,7 @@ int run_tool(int argc, char** argv) {
 
     ManeuverArgs maneuver;
     CLI::App* maneuver_cmd = app.add_subcommand("maneuver", "Run a standard maneuver (docs/maneuvers.md) and print its metrics");
-    maneuver_cmd->add_option("name", maneuver.name, "accel, topspeed, brake, skidpad, coastdown, stepsteer, lanechange, tilttable, jturn, barrier or snaking")
+    maneuver_cmd->add_option("name", maneuver.name, "accel, topspeed, brake, skidpad, coastdown, stepsteer, lanechange, tilttable, jturn, barrier, snaking or understeer")
         ->required();
     maneuver_cmd->add_option("--vehicle", maneuver.vehicle, "Vehicle file (vehicles/*.toml)")->required();
     maneuver_cmd->add_option("--world", maneuver.world, "World file (default: a flat, dry test track in ISA air)");
@@ -66,6 +66,9 @@ int run_tool(int argc, char** argv) {
         ->capture_default_str();
     maneuver_cmd->add_option("--skidpad-max-g", maneuver.skidpad_max_g, "Skidpad ramp ends at this lateral acceleration, g")
         ->check(CLI::Range(0.5, 6.0))
+        ->capture_default_str();
+    maneuver_cmd->add_option("--understeer-radius-m", maneuver.understeer_radius_m, "understeer: circle radius, m")
+        ->check(CLI::Range(20.0, 1000.0))
         ->capture_default_str();
     maneuver_cmd->add_option("--speed-kmh", maneuver.barrier_speed_kmh, "barrier: impact speed, km/h")
         ->check(CLI::Range(1.0, 300.0))

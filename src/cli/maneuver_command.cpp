@@ -89,6 +89,7 @@ int maneuver_command(const ManeuverArgs& args) {
     if (!args.world.empty()) options.world = load_world(args.world);
     options.skidpad_diameter_m = args.skidpad_diameter_m;
     options.skidpad_max_g = args.skidpad_max_g;
+    options.understeer_radius_m = args.understeer_radius_m;
     options.barrier_speed_kmh = args.barrier_speed_kmh;
     if (!args.trailer.empty()) options.trailer = load_vehicle(args.trailer);
     // Short maneuvers finish before a report would help; long ones report every 5 simulated s.

@@ -109,6 +109,7 @@ const std::vector<Experiment>& experiments() {
         {"turning_circle", "6 turning circle", compare::turning_circle_experiment},
         {"slope", "7 slope", compare::slope_experiment},
         {"cornering", "8 cornering", compare::cornering_experiment},
+        {"understeer", "9 understeer", compare::understeer_experiment},
     };
     return list;
 }

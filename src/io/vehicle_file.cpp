@@ -207,6 +207,17 @@ void check_axle(const Locator& at, const std::string& p, const AxleSettings& a, 
     check(at, p + "downforce_area_m2", a.downforce_area_m2, closed(-5, 20),
           "downforce area Cl·A at this axle (m²; negative: lift)");
     if (a.braked) check(at, p + "brake_share", a.brake_share, closed(0, 1), "fraction of the full-pedal brake torque on this axle");
+    // Road cars measure 0.05-0.3 degrees per kN (Gillespie, Fundamentals of Vehicle Dynamics, ch. 6);
+    // 2e-5 rad/N (1.1 deg/kN) bounds it well clear of a wheel steered loose, where the step's lag
+    // would make the loop c·Cα unstable.
+    check(at, p + "compliance_steer_rad_per_n", a.compliance_steer_rad_per_n, closed(-2e-5, 2e-5),
+          "road-wheel steer per newton of the wheel's lateral force (rad/N; positive away from the force)");
+    if (a.wheel_count == 1 && a.roll_steer_rad_per_rad != 0.0)
+        at.fail(p + "roll_steer_rad_per_rad", "value " + fmt(a.roll_steer_rad_per_rad) +
+                                                  " is not allowed: a single wheel has no suspension roll, expected it removed");
+    // Road cars have roll-steer coefficients of a few tenths at most.
+    check(at, p + "roll_steer_rad_per_rad", a.roll_steer_rad_per_rad, closed(-0.5, 0.5),
+          "road-wheel steer per radian of suspension roll (rad/rad; positive towards the side rolled to)");
     check_tyre(at, p + "tyre.", a.tyre);
 }
 
@@ -899,6 +910,8 @@ AxleSettings axle(io::TableReader& r, Locator& at, bool trailer) {
     if (r.has("downforce_area_m2")) a.downforce_area_m2 = number(r, at, "downforce_area_m2");
     if (r.has("roll_centre_height_m")) a.roll_centre_height_m = number(r, at, "roll_centre_height_m");
     if (r.has("pitch_centre_height_m")) a.pitch_centre_height_m = number(r, at, "pitch_centre_height_m");
+    if (r.has("compliance_steer_rad_per_n")) a.compliance_steer_rad_per_n = number(r, at, "compliance_steer_rad_per_n");
+    if (r.has("roll_steer_rad_per_rad")) a.roll_steer_rad_per_rad = number(r, at, "roll_steer_rad_per_rad");
     a.wheel_mesh = text(r, at, "wheel_mesh");
     a.tyre = tyre(r, at);
     const bool has_diff = a.driven && a.wheel_count == 2;

@@ -30,6 +30,11 @@ const std::vector<ManeuverKind>& towing_maneuvers() {
     return kinds;
 }
 
+const std::vector<ManeuverKind>& handling_maneuvers() {
+    static const std::vector<ManeuverKind> kinds = {ManeuverKind::understeer};
+    return kinds;
+}
+
 const char* maneuver_name(ManeuverKind kind) {
     switch (kind) {
     case ManeuverKind::accel: return "accel";
@@ -43,13 +48,15 @@ const char* maneuver_name(ManeuverKind kind) {
     case ManeuverKind::jturn: return "jturn";
     case ManeuverKind::barrier: return "barrier";
     case ManeuverKind::snaking: return "snaking";
+    case ManeuverKind::understeer: return "understeer";
     }
     return "?";
 }
 
 ManeuverKind parse_maneuver(const std::string& name) {
     std::string names;
-    for (const auto* list : {&all_maneuvers(), &rollover_maneuvers(), &crash_maneuvers(), &towing_maneuvers()})
+    for (const auto* list : {&all_maneuvers(), &rollover_maneuvers(), &crash_maneuvers(), &towing_maneuvers(),
+                             &handling_maneuvers()})
         for (ManeuverKind k : *list) {
             if (name == maneuver_name(k)) return k;
             names += std::string(names.empty() ? "" : ", ") + maneuver_name(k);
@@ -94,6 +101,7 @@ ManeuverResult run_maneuver(ManeuverKind kind, const VehicleSettings& vehicle, c
     case ManeuverKind::jturn: r = run_jturn(vehicle, options); break;
     case ManeuverKind::snaking: r = run_snaking(vehicle, options); break;
     case ManeuverKind::barrier: r = run_barrier(vehicle, options); break;
+    case ManeuverKind::understeer: r = run_understeer(vehicle, options); break;
     }
     r.kind = kind;
     r.vehicle = vehicle.name;

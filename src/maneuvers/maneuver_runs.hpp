@@ -18,6 +18,7 @@ ManeuverResult run_lanechange(const VehicleSettings& vehicle, const ManeuverOpti
 ManeuverResult run_tilttable(const VehicleSettings& vehicle, const ManeuverOptions& options);
 ManeuverResult run_jturn(const VehicleSettings& vehicle, const ManeuverOptions& options);
 ManeuverResult run_barrier(const VehicleSettings& vehicle, const ManeuverOptions& options);
+ManeuverResult run_understeer(const VehicleSettings& vehicle, const ManeuverOptions& options);
 ManeuverResult run_snaking(const VehicleSettings& vehicle, const ManeuverOptions& options); // needs options.trailer
 
 // A metric the run did not reach (a speed the car never got to) is NaN; JSON prints it as null.

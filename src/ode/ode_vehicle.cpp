@@ -237,6 +237,7 @@ OdeVehicle::OdeVehicle(const VehicleSettings& settings, const StepEnvironment& e
         ++i; // both wheels of this axle are done
     }
     samples_.resize(wheels_.size());
+    compliance_rad_.assign(wheels_.size(), 0.0);
     update_state(env.step_s);
     last_velocity_ = state_.velocity;
 }
@@ -270,9 +271,12 @@ double OdeVehicle::suspension_travel(int i) const {
 }
 
 void OdeVehicle::apply_steering(const std::vector<core::WheelRequest>& req) {
+    // The suspension's compliance and roll steer from this step's samples (the last step's forces
+    // and travel), on top of the linkage's angle.
+    compliance_.angles(samples_, compliance_rad_);
     for (int i = 0; i < wheel_count(); ++i) {
         Wheel& w = *wheels_[i];
-        const double angle = req[i].steer_rad;
+        const double angle = req[i].steer_rad + compliance_rad_[static_cast<std::size_t>(i)];
         // hinge2 measures angle 1 as the chassis turning relative to the wheel, so a wheel steered
         // left (positive about up) is a negative joint angle.
         const double joint_angle = -angle;

@@ -9,6 +9,7 @@
 
 #include <vector>
 
+#include "core/compliance_steer.hpp"
 #include "core/vehicle_core.hpp"
 #include "ode/contact_log.hpp"
 #include "ode/crush_body.hpp"
@@ -107,6 +108,9 @@ private:
     std::vector<std::unique_ptr<Wheel>> wheels_;
     std::vector<dJointID> axle_locks_; // one per locked-differential axle: its wheels' common spin
     std::vector<core::WheelSample> samples_;
+    // Compliance and roll steer from the file (core/compliance_steer.hpp), added to the linkage's angles.
+    core::ComplianceSteer compliance_{settings_};
+    std::vector<double> compliance_rad_;
     VehicleState state_;
     std::vector<PartyTag> tags_; // [0] the body, [1 + k] wheel k; sized once, geoms point at them
     std::unique_ptr<CrushBody> crush_; // none for a body without crush zones

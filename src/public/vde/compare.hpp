@@ -71,7 +71,7 @@ struct CompareOptions {
 };
 
 // The experiments, in order: suspension, launch, braking, weight_transfer, top_speed,
-// turning_circle, slope, cornering. "all" runs every one.
+// turning_circle, slope, cornering, understeer. "all" runs every one.
 const std::vector<std::string>& compare_maneuvers();
 
 // Runs one experiment (or "all") with both models on the vehicle. Throws std::invalid_argument

@@ -20,7 +20,7 @@
 
 namespace vde {
 
-enum class ManeuverKind { accel, topspeed, brake, skidpad, coastdown, stepsteer, lanechange, tilttable, jturn, barrier, snaking };
+enum class ManeuverKind { accel, topspeed, brake, skidpad, coastdown, stepsteer, lanechange, tilttable, jturn, barrier, snaking, understeer };
 
 // The performance and handling maneuvers, in the order of the issue's table: the ones `vde validate`
 // runs against published road-test figures.
@@ -32,6 +32,9 @@ const std::vector<ManeuverKind>& rollover_maneuvers();
 const std::vector<ManeuverKind>& crash_maneuvers();
 // The towing maneuvers (issue 10): snaking, a car with ManeuverOptions::trailer. ODE only.
 const std::vector<ManeuverKind>& towing_maneuvers();
+// The steady-state handling maneuvers (issue 15): understeer (SAE J266 constant radius). No
+// published figure exists for the shipped cars, so not in the validation.
+const std::vector<ManeuverKind>& handling_maneuvers();
 const char* maneuver_name(ManeuverKind kind);
 // "accel" -> ManeuverKind::accel (any maneuver of either list); throws std::invalid_argument naming the valid names otherwise.
 ManeuverKind parse_maneuver(const std::string& name);
@@ -51,6 +54,9 @@ struct ManeuverOptions {
     // The skidpad's ramp ends at this lateral acceleration, g: 1.6 is past any road tyre; a car
     // with slicks and downforce needs more.
     double skidpad_max_g = 1.6;
+    // understeer: the constant radius of the steady states, m (SAE J266's constant-radius method;
+    // 100 m puts 0.05-0.4 g between 25 and 71 km/h, clear of walking-pace tyre effects)
+    double understeer_radius_m = 100.0;
     double barrier_speed_kmh = 56.0;      // barrier: impact speed, km/h (NCAP's full-width frontal test)
     std::optional<VehicleSettings> trailer; // snaking: the trailer the vehicle tows (a file with a [hitch])
     std::function<void(const ManeuverProgress&)> progress; // may be empty

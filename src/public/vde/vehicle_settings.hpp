@@ -124,6 +124,16 @@ struct AxleSettings {
     // longitudinal tyre forces lift (or pull down) the body by F_x·h/(x_axle − x_cg); equal to the
     // CG height it is 100 % anti-dive (front) or anti-squat (rear). Optional (0: none), m
     double pitch_centre_height_m = 0.0;
+    // Lateral-force compliance steer: each wheel's road-wheel angle per newton of its own lateral
+    // tyre force, positive steering it away from the force (towards the outside of a turn), as a
+    // tie rod and bushes give when the force acts behind the steering axis: on a front axle
+    // positive adds understeer, on a rear axle oversteer. δ = −c·F_y. Optional (0: rigid), rad/N
+    double compliance_steer_rad_per_n = 0.0;
+    // Roll steer: each wheel's road-wheel angle per radian of the axle's suspension roll
+    // (travel_right − travel_left)/track, positive steering towards the side the body rolls to
+    // (the outside of a turn): on a front axle positive adds understeer, on a rear axle
+    // oversteer (Gillespie's sign). δ = −ε·φ. Optional (0: none), two-wheel axles only, rad/rad
+    double roll_steer_rad_per_rad = 0.0;
     std::string wheel_mesh;           // wheel mesh file (left wheel; mirrored for the right), relative to the vehicle file
     TyreSettings tyre;
 };
