@@ -153,24 +153,41 @@ void understeer_experiment(Context& c) {
         }
     char q[128];
     std::snprintf(q, sizeof q, "understeer gradient, R = %.0f m (°/g)", *ode.metric("understeer_radius_m"));
+    // What the closed form leaves out, so that a row is informational: the gameplay assists
+    // change the road-wheel angle or brake single wheels (J266 measures at the steering wheel, so
+    // the gradient includes them); a tandem's axles share their loads by the springs' preloads,
+    // which the rigid-plank loads here only estimate.
+    const GameplaySettings& gp = v.gameplay;
+    const bool assisted = gp.steering_assist_speed_m_s > 0.0 || gp.counter_steer_gain != 0.0 ||
+                          gp.stability_assist_gain_s_per_rad != 0.0 || gp.drift_assist_torque_nm_per_rad != 0.0;
+    const bool comparable = !assisted && v.axles.size() == 2;
+    auto check_against_closed = [&] {
+        if (!comparable) return CompareCheck::none;
+        return analytic_runs ? CompareCheck::both_vs_closed : CompareCheck::ode_vs_closed;
+    };
     const CompareCheck check = had_locking ? (analytic_runs ? CompareCheck::ode_vs_analytic : CompareCheck::none)
-                                           : (analytic_runs ? CompareCheck::both_vs_closed : CompareCheck::ode_vs_closed);
+                                           : check_against_closed();
+    // ±0.1 °/g: 0.004° of lock over the sweep's 0.4 g, the scale of what a steady state resolves.
     c.row(q, k_o, k_a, bike.k_deg_per_g, check, 0.1, false,
           had_locking ? "0.05-0.4 g, slope at 0; the closed form has no locking differential's yaw moment"
-                      : "0.05-0.4 g, slope at 0; K = Σ from the file's tyres, loads, compliance and roll steer");
+          : assisted  ? "the gameplay assists steer and brake: not in the closed form"
+          : comparable ? "0.05-0.4 g, slope at 0; K from the file's tyres, loads, compliance and roll steer"
+                       : "more than two axles: the closed form's static loads are a rigid-plank estimate");
     if (had_locking) {
         const ManeuverResult ode_open = run_maneuver(ManeuverKind::understeer, open, o);
         const ManeuverResult an_open = analytic(open);
         c.row("understeer gradient, open differentials (°/g)", ode_open.metric("understeer_gradient_deg_per_g"),
               an_open.metric("understeer_gradient_deg_per_g"), bike.k_deg_per_g,
-              analytic_runs ? CompareCheck::both_vs_closed : CompareCheck::ode_vs_closed, 0.1, false,
+              check_against_closed(), 0.1, false,
               "the file's car with its differentials made open (a diagnostic)");
     }
     std::snprintf(q, sizeof q, "yaw-velocity gain r/δ at %.1f km/h (1/s)", speed * 3.6);
     c.row(q, ode.metric("yaw_gain_per_s"), an.metric("yaw_gain_per_s"),
           bicycle_yaw_gain_per_s(v, bike.k_rad_per_m_s2, speed),
-          analytic_runs ? CompareCheck::both_vs_closed : CompareCheck::ode_vs_closed, 0.05, true,
-          "u / (L + K·u²) with the bicycle K");
+          had_locking ? (analytic_runs ? CompareCheck::ode_vs_analytic : CompareCheck::none) : check_against_closed(), 0.05,
+          true,
+          had_locking ? "u / (L + K·u²) with the bicycle K, which has no locking differential"
+                      : "u / (L + K·u²) with the bicycle K");
     c.explain("The `understeer` maneuver holds the car on a 100 m circle at eight steady states from 0.05 to 0.4 g "
               "(SAE J266's constant-radius method) and fits the commanded road-wheel angle less L/R against a_y with a "
               "quadratic, whose slope at 0 is the understeer gradient K: the linear range, where the bicycle model "

@@ -273,10 +273,13 @@ double OdeVehicle::suspension_travel(int i) const {
 void OdeVehicle::apply_steering(const std::vector<core::WheelRequest>& req) {
     // The suspension's compliance and roll steer from this step's samples (the last step's forces
     // and travel), on top of the linkage's angle.
-    compliance_.angles(samples_, compliance_rad_);
+    // A car without them keeps the linkage's angles bit for bit.
+    const bool compliant = compliance_.active();
+    if (compliant) compliance_.angles(samples_, compliance_rad_);
     for (int i = 0; i < wheel_count(); ++i) {
         Wheel& w = *wheels_[i];
-        const double angle = req[i].steer_rad + compliance_rad_[static_cast<std::size_t>(i)];
+        const double angle =
+            compliant ? req[i].steer_rad + compliance_rad_[static_cast<std::size_t>(i)] : req[i].steer_rad;
         // hinge2 measures angle 1 as the chassis turning relative to the wheel, so a wheel steered
         // left (positive about up) is a negative joint angle.
         const double joint_angle = -angle;
