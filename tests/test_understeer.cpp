@@ -263,3 +263,46 @@ TEST(ComplianceSteerFile, OptionalKeysDefaultToZeroAndLoad) {
         EXPECT_EQ(a.roll_steer_rad_per_rad, 0.0);
     }
 }
+
+// A locked (solid) rear axle on a circle of radius R: both wheels spin at the mean speed, so the
+// inner one drives with slip ratio +r·t/(2u) and the outer one brakes with −r·t/(2u), each with
+// force Cκ·κ (Cκ = μ_peak/κ_peak·f(Fz)·Fz at its static load). The pair is a yaw moment against
+// the turn, M_z = Cκ·t²/(2R), independent of speed (r/u = 1/R). The axles hold it with extra
+// lateral forces ±M_z/L, which need extra slip angles, so at constant radius the lock adds a
+// constant to the road-wheel angle:
+//   Δδ = (M_z/L)·(1/C_f + 1/C_r)
+// At the sweep's lowest level (0.05 g) the load transfer, which makes it grow with a_y, is small:
+//   δ − L/R − K_bicycle·a_y = Δδ.
+TEST(LockedAxle, ConstantRadiusLockAngleIsTheClosedFormOnBothModels) {
+    const VehicleSettings v = vde::test::shipped_vehicle("kart");
+    ASSERT_EQ(v.axles[1].differential.type, vde::DifferentialType::locked);
+    const vde::AxleSettings& f = v.axles[0];
+    const vde::AxleSettings& r = v.axles[1];
+    const double M = v.body.curb_mass_kg, L = v.wheelbase_m();
+    const double lr = v.body.cg_position_m.x - r.position_x_m;
+    const double wf = M * g_world * lr / L, wr = M * g_world - wf;
+    auto load_factor = [](const vde::TyreSettings& t, double fz) {
+        return 1.0 - t.load_sensitivity * (fz / t.reference_load_n - 1.0);
+    };
+    const double fzf = wf / 2.0, fzr = wr / 2.0;
+    const double cf = 2.0 * f.tyre.cornering_stiffness_per_load * load_factor(f.tyre, fzf) * fzf;
+    const double cr = 2.0 * r.tyre.cornering_stiffness_per_load * load_factor(r.tyre, fzr) * fzr;
+    const double ckappa = r.tyre.peak_friction / r.tyre.peak_slip_ratio * load_factor(r.tyre, fzr) * fzr;
+    const double radius = vde::ManeuverOptions{}.understeer_radius_m;
+    const double mz = ckappa * r.track_m * r.track_m / (2.0 * radius);
+    const double closed = mz / L * (1.0 / cf + 1.0 / cr) * 180.0 / pi;
+    const double k_bicycle = deg_per_g(wf / cf - wr / cr); // °/g
+    ASSERT_GT(closed, 0.2); // deg: a clear signal against the steady state's resolution
+    for (Model m : {Model::ode, Model::analytic}) {
+        const vde::ManeuverResult res = understeer(v, m);
+        ASSERT_FALSE(res.runs.empty());
+        // "a_y 0.0500 g, road-wheel angle 0.9848 deg, radius 100.000 m, ..."
+        double ay_g = 0.0, delta_deg = 0.0, r_m = 0.0;
+        ASSERT_EQ(std::sscanf(res.runs[0].detail.c_str(), "a_y %lf g, road-wheel angle %lf deg, radius %lf m", &ay_g,
+                              &delta_deg, &r_m),
+                  3)
+            << res.runs[0].detail;
+        const double lock = delta_deg - L / r_m * 180.0 / pi - k_bicycle * ay_g;
+        EXPECT_NEAR(lock, closed, 0.05 * closed) << name(m);
+    }
+}

@@ -203,7 +203,16 @@ void AnalyticVehicle::step() {
         wl.cos_steer = cos_d[i];
         wl.vx_offset_m_s = vx[i] - cos_d[i] * u_;
     }
-    const LongitudinalStep ls = solve_longitudinal(M, u_, other_x, lon, h);
+    // A locked differential is a solid axle: its two wheels spin as one within the step, as the
+    // ODE car's angular motor holds them. (The core's locking torque, which closes the speed gap
+    // against the bare wheels' inertia, leaves a gap the tyres' slip stiffness reopens: the
+    // kart's lock gave 41 % of its closed-form yaw moment at 25 km/h.)
+    std::array<bool, 2> locked{};
+    for (std::size_t k = 0; k < 2; ++k) {
+        const AxleSettings& a = settings_.axles[k];
+        locked[k] = a.driven && a.wheel_count == 2 && a.differential.type == DifferentialType::locked;
+    }
+    const LongitudinalStep ls = solve_longitudinal(M, u_, other_x, lon, h, locked);
     const double u_new = ls.u_m_s;
     for (std::size_t i = 0; i < 4; ++i) {
         omega_[i] = ls.wheels[i].omega_rad_s;

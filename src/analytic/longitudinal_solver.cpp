@@ -35,15 +35,58 @@ WheelStep solve_wheel(const WheelLongitudinal& w, double v, double h) {
     return {omega, force_at(w, v, omega)};
 }
 
+std::array<WheelStep, 2> solve_locked_pair(const WheelLongitudinal& a, double va, const WheelLongitudinal& b, double vb,
+                                           double h) {
+    // The pair's summed equation Σ[I(ω' − ω) − h·T_drive + h·R·F(ω')] = −h·ΣT_friction·sign rises
+    // with the common ω' (each term does), so it has one root; the friction holds the pair still
+    // when it can, as a single wheel's does. The internal torque that keeps the two together
+    // (the axle's twist) drops out of the sum.
+    auto phi = [&](double omega) {
+        return a.inertia_kgm2 * (omega - a.omega_rad_s) - h * a.drive_nm + h * a.radius_m * force_at(a, va, omega) +
+               b.inertia_kgm2 * (omega - b.omega_rad_s) - h * b.drive_nm + h * b.radius_m * force_at(b, vb, omega);
+    };
+    const double stuck = h * (a.friction_nm + b.friction_nm);
+    double omega = 0.0;
+    const double phi0 = phi(0.0);
+    if (phi0 < -stuck || phi0 > stuck) {
+        const double target = phi0 < -stuck ? -stuck : stuck;
+        // Bracket: without tyre forces the pair would reach ω_free; the bounded forces move it by
+        // at most h·ΣR·F_max/ΣI. The root lies between 0 and that, on the side the wheels turn.
+        const double inertia = a.inertia_kgm2 + b.inertia_kgm2;
+        const double reach = (std::abs(phi0) + h * (a.radius_m * a.force_limit_n + b.radius_m * b.force_limit_n) +
+                              inertia * (std::abs(a.omega_rad_s) + std::abs(b.omega_rad_s))) /
+                                 inertia +
+                             1.0;
+        double lo = phi0 < -stuck ? 0.0 : -reach, hi = phi0 < -stuck ? reach : 0.0;
+        for (int i = 0; i < 200 && lo < hi; ++i) {
+            const double mid = 0.5 * (lo + hi);
+            if (mid <= lo || mid >= hi) break;
+            if (phi(mid) > target) hi = mid;
+            else lo = mid;
+        }
+        omega = 0.5 * (lo + hi);
+    }
+    return {WheelStep{omega, force_at(a, va, omega)}, WheelStep{omega, force_at(b, vb, omega)}};
+}
+
 LongitudinalStep solve_longitudinal(double mass, double u, double other, const std::array<WheelLongitudinal, 4>& wheels,
-                                    double h) {
+                                    double h, std::array<bool, 2> locked_axle) {
     LongitudinalStep out;
     auto residual = [&](double u_new) {
         double f = other;
-        for (std::size_t i = 0; i < 4; ++i) {
-            const WheelLongitudinal& w = wheels[i];
-            out.wheels[i] = solve_wheel(w, w.cos_steer * u_new + w.vx_offset_m_s, h);
-            f += w.cos_steer * out.wheels[i].force_n;
+        for (std::size_t k = 0; k < 2; ++k) {
+            const WheelLongitudinal& a = wheels[2 * k];
+            const WheelLongitudinal& b = wheels[2 * k + 1];
+            const double va = a.cos_steer * u_new + a.vx_offset_m_s, vb = b.cos_steer * u_new + b.vx_offset_m_s;
+            if (locked_axle[k]) {
+                const std::array<WheelStep, 2> pair = solve_locked_pair(a, va, b, vb, h);
+                out.wheels[2 * k] = pair[0];
+                out.wheels[2 * k + 1] = pair[1];
+            } else {
+                out.wheels[2 * k] = solve_wheel(a, va, h);
+                out.wheels[2 * k + 1] = solve_wheel(b, vb, h);
+            }
+            f += a.cos_steer * out.wheels[2 * k].force_n + b.cos_steer * out.wheels[2 * k + 1].force_n;
         }
         return mass * (u_new - u) - h * f;
     };

@@ -46,8 +46,16 @@ struct LongitudinalStep {
     std::array<WheelStep, 4> wheels{};
 };
 
+// The end-of-step common spin and the two forces of a locked axle's wheels (a solid axle, the
+// file's "locked" differential): both spin alike, whatever their contacts ask, as the ODE car's
+// angular motor between them holds them (docs/physics.md, "Differentials").
+std::array<WheelStep, 2> solve_locked_pair(const WheelLongitudinal& a, double contact_speed_a_m_s,
+                                           const WheelLongitudinal& b, double contact_speed_b_m_s, double h_s);
+
 // mass_kg: M. other_force_n: every other force on the car along body x, held over the step.
+// locked_axle[k]: wheels 2k and 2k+1 turn as one (a locked differential).
 LongitudinalStep solve_longitudinal(double mass_kg, double u_m_s, double other_force_n,
-                                    const std::array<WheelLongitudinal, 4>& wheels, double h_s);
+                                    const std::array<WheelLongitudinal, 4>& wheels, double h_s,
+                                    std::array<bool, 2> locked_axle = {false, false});
 
 } // namespace vde::analytic
