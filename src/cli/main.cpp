@@ -56,7 +56,7 @@ int run_tool(int argc, char** argv) {
 
     ManeuverArgs maneuver;
     CLI::App* maneuver_cmd = app.add_subcommand("maneuver", "Run a standard maneuver (docs/maneuvers.md) and print its metrics");
-    maneuver_cmd->add_option("name", maneuver.name, "accel, topspeed, brake, skidpad, coastdown, stepsteer, lanechange, tilttable, jturn, barrier or snaking")
+    maneuver_cmd->add_option("name", maneuver.name, "accel, topspeed, brake, skidpad, coastdown, stepsteer, lanechange, tilttable, jturn, barrier, snaking or gearspeeds")
         ->required();
     maneuver_cmd->add_option("--vehicle", maneuver.vehicle, "Vehicle file (vehicles/*.toml)")->required();
     maneuver_cmd->add_option("--world", maneuver.world, "World file (default: a flat, dry test track in ISA air)");

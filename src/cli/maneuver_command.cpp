@@ -27,6 +27,17 @@ void print_text(std::ostream& o, const ManeuverResult& r, const std::string& veh
         else std::snprintf(buf, sizeof buf, "%-32s %.4g", m.name.c_str(), m.value);
         o << buf << '\n';
     }
+    for (const ManeuverArrayMetric& m : r.array_metrics) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%-32s", m.name.c_str());
+        o << buf;
+        for (double x : m.values) {
+            if (std::isnan(x)) std::snprintf(buf, sizeof buf, " not-reached");
+            else std::snprintf(buf, sizeof buf, " %.4g", x);
+            o << buf;
+        }
+        o << '\n';
+    }
     for (const ManeuverRun& run : r.runs) {
         char buf[192];
         std::snprintf(buf, sizeof buf, "run %6.1f km/h  %s%s%s", run.speed_kmh, run.passed ? "pass" : "fail",
@@ -47,6 +58,12 @@ void print_maneuver_json(std::ostream& o, const ManeuverResult& r) {
     j.key("metrics");
     j.begin_object();
     for (const ManeuverMetric& m : r.metrics) j.field(m.name, m.value);
+    for (const ManeuverArrayMetric& m : r.array_metrics) {
+        j.key(m.name);
+        j.begin_array();
+        for (double x : m.values) j.value(x);
+        j.end_array();
+    }
     j.end_object();
     if (!r.runs.empty()) {
         j.key("runs");

@@ -2,9 +2,11 @@
 // several step sizes.
 #include <array>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 
 #include "analytic/car_geometry.hpp"
+#include "analytic/oscillator.hpp"
 #include "compare/experiments.hpp"
 #include "compare/quarter_car_rig.hpp"
 #include "compare/run_trace.hpp"
@@ -66,6 +68,122 @@ std::vector<double> scaled(const std::vector<double>& v, double k) {
     std::vector<double> out(v);
     for (double& x : out) x *= k;
     return out;
+}
+// The quarter car on its tyre (sprung m_s over spring k_s and damper c_s, unsprung m_u over the
+// tyre's k_t and c_t): its body mode, the root of det(s²M + sC + K) = 0 of least |s|,
+//     m_s·m_u·s⁴ + (m_s·(c_s + c_t) + m_u·c_s)·s³ + (m_s·(k_s + k_t) + m_u·k_s + c_s·c_t)·s²
+//       + (c_s·k_t + c_t·k_s)·s + k_s·k_t = 0,
+// found by Durand–Kerner iteration on the polynomial scaled by ω0 = √(k_s/m_s). Backward Euler at
+// step h (ODE's ERP/CFM rows, suspension and tyre alike) maps each continuous root s to
+// z = 1/(1 − h·s), so its equivalent continuous root is ln(z)/h. h = 0: the continuous root.
+struct Mode {
+    double natural_hz = 0.0;
+    double damping_ratio = 0.0;
+};
+Mode quarter_car_body_mode(double ms, double mu, double ks, double cs, double kt, double ct, double h) {
+    using C = std::complex<double>;
+    const double w0 = std::sqrt(ks / ms);
+    // Coefficients of u⁴ … u⁰ with s = ω0·u, divided by the leading one.
+    double p[5] = {ms * mu * std::pow(w0, 4), (ms * (cs + ct) + mu * cs) * std::pow(w0, 3),
+                   (ms * (ks + kt) + mu * ks + cs * ct) * w0 * w0, (cs * kt + ct * ks) * w0, ks * kt};
+    for (int i = 4; i >= 0; --i) p[i] /= p[0];
+    auto poly = [&](C u) { return (((u + p[1]) * u + p[2]) * u + p[3]) * u + p[4]; };
+    C r[4];
+    for (int i = 0; i < 4; ++i) r[i] = std::pow(C(0.4, 0.9), i) * (1.0 + 3.0 * i);
+    for (int it = 0; it < 500; ++it)
+        for (int i = 0; i < 4; ++i) {
+            C d = 1.0;
+            for (int j = 0; j < 4; ++j)
+                if (j != i) d *= r[i] - r[j];
+            r[i] -= poly(r[i]) / d;
+        }
+    C body = r[0];
+    for (const C& u : r)
+        if (u.imag() > 0.0 && (body.imag() <= 0.0 || std::abs(u) < std::abs(body))) body = u;
+    C sroot = w0 * body;
+    if (h > 0.0) sroot = std::log(1.0 / (1.0 - h * sroot)) / h;
+    const double two_pi = 2.0 * 3.14159265358979323846;
+    return {std::abs(sroot) / two_pi, -sroot.real() / std::abs(sroot)};
+}
+
+// Mean period from the upward zero crossings of a signal's first difference, s; 0 when fewer
+// than cycles + 1 are found.
+double period_from_velocity(const std::vector<double>& x, double h, int cycles) {
+    std::vector<double> ups;
+    for (std::size_t i = 2; i < x.size() && static_cast<int>(ups.size()) <= cycles; ++i) {
+        const double a = x[i - 1] - x[i - 2], b = x[i] - x[i - 1];
+        if (a < 0.0 && b >= 0.0) ups.push_back(h * (static_cast<double>(i) - 1.0 + a / (a - b)));
+    }
+    if (static_cast<int>(ups.size()) <= cycles) return 0.0;
+    return (ups.back() - ups.front()) / cycles;
+}
+
+void tyre_rows(Context& c, double g) {
+    const VehicleSettings& v = c.vehicle;
+    constexpr double two_pi = 2.0 * 3.14159265358979323846;
+    constexpr double cap_m_s = 1.0; // the ODE car's contact max correcting velocity (ode/simulation.cpp)
+    for (std::size_t ai : {std::size_t{0}, v.axles.size() - 1}) {
+        const AxleSettings& a = v.axles[ai];
+        if (a.tyre.radial_stiffness_n_per_m <= 0.0) continue; // a rigid tyre: nothing to compare
+        // The sprung corner mass by the lever rule on the outer axles, from the file alone.
+        const double x_f = v.axles.front().position_x_m, x_r = v.axles.back().position_x_m, x = v.body.cg_position_m.x;
+        const double share = ai == 0 ? (x - x_r) / (x_f - x_r) : (x_f - x) / (x_f - x_r);
+        QuarterCarTyre q;
+        q.unsprung_kg = a.wheel_mass_kg;
+        q.sprung_kg = 0.5 * v.body.curb_mass_kg * share - a.wheel_mass_kg;
+        q.spring_n_per_m = a.spring_rate_n_per_m;
+        q.damper_n_s_per_m = a.damper_rate_n_s_per_m;
+        q.tyre_n_per_m = a.tyre.radial_stiffness_n_per_m;
+        q.tyre_n_s_per_m = a.tyre.radial_damping_n_s_per_m;
+        const std::string n = ai == 0 ? "front" : "rear";
+        const double ks = q.spring_n_per_m, kt = q.tyre_n_per_m, ms = q.sprung_kg, mu = q.unsprung_kg;
+
+        // Ride rate: a static force on the body over its static deflection, springs in series.
+        const double h = 0.002, force = -1000.0;
+        const int settle = 5000;
+        const auto rest = ode_quarter_car_on_tyre(q, g, h, settle, 0.0, 0.0, 0.0, cap_m_s);
+        const auto pushed = ode_quarter_car_on_tyre(q, g, h, settle, 0.0, 0.0, force, cap_m_s);
+        analytic::ExactQuarterCar an(ms, mu, ks, q.damper_n_s_per_m, kt, q.tyre_n_s_per_m, h);
+        for (int i = 0; i < settle; ++i) an.step(force, 0.0);
+        const double series = ks * kt / (ks + kt);
+        c.row(n + " ride rate, spring and tyre in series (N/m)", -force / (rest.body_m.back() - pushed.body_m.back()),
+              -force / -an.body(), series, CompareCheck::both_vs_closed, 0.005, true,
+              "k_s·k_t/(k_s + k_t): ERP/CFM is exact at rest, so the rig's static rate is the closed form's");
+
+        // Wheel hop, undamped so the frequency is the natural one, at 1 ms (backward Euler's own
+        // error, ω·h/3, is then 0.25 %): the wheel let go 5 mm above its static place.
+        QuarterCarTyre free = q;
+        free.damper_n_s_per_m = 0.0;
+        free.tyre_n_s_per_m = 0.0;
+        const double h1 = 0.001;
+        const auto hop = ode_quarter_car_on_tyre(free, g, h1, 1000, 0.0, 0.005, 0.0, cap_m_s);
+        analytic::ExactQuarterCar ah(ms, mu, ks, 0.0, kt, 0.0, h1);
+        ah.set(0.0, 0.0, 0.005, 0.0);
+        std::vector<double> wheel{ah.wheel()};
+        for (int i = 0; i < 1000; ++i) {
+            ah.step(0.0, 0.0);
+            wheel.push_back(ah.wheel());
+        }
+        const double p_ode = period_from_velocity(hop.wheel_m, h1, 4), p_an = period_from_velocity(wheel, h1, 4);
+        auto inverse = [](double p) -> std::optional<double> {
+            if (p <= 0.0) return std::nullopt;
+            return 1.0 / p;
+        };
+        c.row(n + " wheel hop, undamped, h = 1 ms (Hz)", inverse(p_ode), inverse(p_an), std::sqrt((ks + kt) / mu) / two_pi,
+              CompareCheck::both_vs_closed, 0.05, true,
+              "√((k_s + k_t)/m_u)/2π, the body held still; the body's own small motion raises it a little");
+        // The two-mass system's exact undamped modes, from m_s·m_u·ω⁴ − (k_s·m_u + (k_s + k_t)·m_s)·ω² + k_s·k_t = 0.
+        const double qa = ms * mu, qb = ks * mu + (ks + kt) * ms, qc = ks * kt;
+        const double root = std::sqrt(qb * qb - 4.0 * qa * qc);
+        c.row(n + " wheel hop, two-mass exact mode (Hz)", inverse(p_ode), inverse(p_an),
+              std::sqrt((qb + root) / (2.0 * qa)) / two_pi, CompareCheck::analytic_vs_closed, 0.005, true,
+              "ODE: backward Euler at 1 ms lowers it by about ω·h/3");
+        c.row(n + " body mode on spring and tyre (Hz)", std::nullopt, std::nullopt, std::sqrt((qb - root) / (2.0 * qa)) / two_pi,
+              CompareCheck::none, 0.0, true, "the two-mass exact mode; √(k_ride/m_s)/2π is within a few tenths of a per cent");
+        c.row(n + " tyre pushes ODE capped (steps of 1000)", static_cast<double>(hop.capped_steps), std::nullopt, 0.0,
+              CompareCheck::ode_vs_closed, 0.5, false,
+              "the push rides on dContactMotionN + dContactBounce (ode/wheel_contact.hpp), past the 1 m/s contact cap");
+    }
 }
 } // namespace
 
@@ -165,19 +283,35 @@ void suspension_experiment(Context& c) {
                 return (*x).*f;
             };
             const std::string n = corner_name[i];
-            c.row(with_step((n + " whole-car natural frequency (Hz)").c_str(), h), pick(m, &StepMetrics::natural_hz),
-                  pick(m_an, &StepMetrics::natural_hz), pick(m_be, &StepMetrics::natural_hz), CompareCheck::ode_vs_closed,
-                  0.01, true, "closed form: the corner alone under backward Euler at h; pitch couples the car's corners a little");
-            c.row(with_step((n + " whole-car damping ratio").c_str(), h), pick(m, &StepMetrics::damping_ratio),
-                  pick(m_an, &StepMetrics::damping_ratio), pick(m_be, &StepMetrics::damping_ratio), CompareCheck::ode_vs_closed,
-                  0.03, true, "closed form: the corner alone under backward Euler at h");
+            std::optional<double> closed_hz = pick(m_be, &StepMetrics::natural_hz), closed_zeta = pick(m_be, &StepMetrics::damping_ratio);
+            std::optional<double> an_hz = pick(m_an, &StepMetrics::natural_hz), an_zeta = pick(m_an, &StepMetrics::damping_ratio);
+            std::string what = "the corner alone";
+            const AxleSettings& ax = i < 2 ? v.axles.front() : v.axles.back();
+            if (ax.tyre.radial_stiffness_n_per_m > 0.0) {
+                // A compliant tyre: the corner on its tyre, two masses (the unsprung one the wheel's).
+                const double mu = ax.wheel_mass_kg, ms = o.mass_kg;
+                const Mode be = quarter_car_body_mode(ms, mu, o.spring_n_per_m, o.damper_n_s_per_m, ax.tyre.radial_stiffness_n_per_m,
+                                                      ax.tyre.radial_damping_n_s_per_m, h);
+                const Mode cont = quarter_car_body_mode(ms, mu, o.spring_n_per_m, o.damper_n_s_per_m,
+                                                        ax.tyre.radial_stiffness_n_per_m, ax.tyre.radial_damping_n_s_per_m, 0.0);
+                closed_hz = be.natural_hz;
+                closed_zeta = be.damping_ratio;
+                an_hz = cont.natural_hz;
+                an_zeta = cont.damping_ratio;
+                what = "the corner on its tyre (two masses)";
+            }
+            c.row(with_step((n + " whole-car natural frequency (Hz)").c_str(), h), pick(m, &StepMetrics::natural_hz), an_hz,
+                  closed_hz, CompareCheck::ode_vs_closed, 0.01, true,
+                  "closed form: " + what + " under backward Euler at h; pitch couples the car's corners a little");
+            c.row(with_step((n + " whole-car damping ratio").c_str(), h), pick(m, &StepMetrics::damping_ratio), an_zeta,
+                  closed_zeta, CompareCheck::ode_vs_closed, 0.03, true, "closed form: " + what + " under backward Euler at h");
         }
     }
 
     {
         const Oscillator& o = corner[0];
         const auto be10 = backward_euler_equivalent(o, 0.010), be1 = backward_euler_equivalent(o, 0.001);
-        char t[1800];
+        char t[2800];
         std::snprintf(
             t, sizeof t,
             "**Static sag** is exact in both models: ODE's hinge2 suspension row is softened with ERP = h·k/(h·k + c), "
@@ -195,11 +329,23 @@ void suspension_experiment(Context& c) {
             "hardly couple. Its **overshoot and settling time** differ from the release-from-rest closed form because of how "
             "a drop starts: the car is placed 20 mm up with its springs at their design length, its wheels fall for about "
             "25 ms before they touch down, and by then the body is already moving. The damping ratio is measured from the "
-            "decay after the first overshoot, which does not depend on that start.",
+            "decay after the first overshoot, which does not depend on that start.\n\n"
+            "**The tyre.** A vehicle file that gives its tyres a radial stiffness k_t puts a second spring under each "
+            "corner: the ODE wheel contact is that spring (ERP/CFM like the suspension, its push given as the surface's "
+            "normal motion so that ODE's 1 m/s contact cap never clips it). The whole car's corners are then checked "
+            "against the two-mass quarter car, m_s·m_u·s⁴ + … + k_s·k_t = 0 solved for its body root and mapped "
+            "through backward Euler's z = 1/(1 − h·s); the analytic column is that body root continuous. The ride "
+            "rate is k_s·k_t/(k_s + k_t) on the rig and in the analytic quarter car, and the wheel hops near "
+            "√((k_s + k_t)/m_u)/2π (rows at the end).",
             o.natural_hz(), o.damping_ratio(), be10.natural_hz, be10.damping_ratio, be1.natural_hz, be1.damping_ratio,
             2.0 * 3.14159265358979 * o.natural_hz() * 0.010);
         c.explain(t);
     }
+
+    // D. The quarter car on its tyre (issue 15): ride rate and wheel hop, the ODE rig (hinge2 plus
+    // the car's tyre contact row) and the analytic quarter car (exact steps) against closed forms
+    // computed here from the file's numbers alone.
+    tyre_rows(c, g);
 
     // Plots.
     for (int i : {0, 2}) {

@@ -20,6 +20,8 @@
 #include "core/static_loads.hpp"
 #include "core/steering.hpp"
 #include "core/tyre_model.hpp"
+#include "core/rolling_radius.hpp"
+#include "core/tyre_size.hpp"
 #include "io/crush_zones_file.hpp"
 #include "io/damage_file.hpp"
 #include "io/gameplay_file.hpp"
@@ -149,6 +151,17 @@ void check_tyre(const Locator& at, const std::string& p, const TyreSettings& t) 
           "fall of friction per unit of load above the reference load");
     check(at, p + "reference_load_n", t.reference_load_n, above(0, 1e6), "reference load of the friction values (N)");
     check(at, p + "pneumatic_trail_m", t.pneumatic_trail_m, closed(0, 0.2), "pneumatic trail at zero slip (m)");
+    // Published radial rates run from about 50 kN/m (a kart) to a few MN/m (a truck); 0 is a rigid tyre.
+    if (t.radial_stiffness_n_per_m != 0.0)
+        check(at, p + "radial_stiffness_n_per_m", t.radial_stiffness_n_per_m, closed(1e4, 1e8),
+              "radial tyre stiffness (N/m; 0: rigid)");
+    check(at, p + "radial_damping_n_s_per_m", t.radial_damping_n_s_per_m, closed(0, 1e5), "radial tyre damping (N·s/m)");
+    if (t.radial_damping_n_s_per_m > 0.0 && t.radial_stiffness_n_per_m == 0.0)
+        at.fail(p + "radial_damping_n_s_per_m", "a rigid tyre has no damping of its own: expected radial_stiffness_n_per_m "
+                                                "as well, or this key removed");
+    if (!t.size.empty() && t.radial_stiffness_n_per_m == 0.0)
+        at.fail(p + "size", "the rolling radius from a size needs the tyre's deflection under load: expected "
+                            "radial_stiffness_n_per_m as well");
     // A tyre that grips better sliding than at its peak has no peak: the curve would be inverted.
     if (t.sliding_friction > t.peak_friction)
         at.fail(p + "sliding_friction", "sliding friction " + fmt(t.sliding_friction) +
@@ -380,6 +393,29 @@ void check_spring_lengths(const Locator& at, const VehicleSettings& s) {
             at.fail(p + "spring_free_length_m",
                     "free length " + fmt(a.spring_free_length_m) + " m is not longer than static sag " + fmt(sag) +
                         " m + bump travel " + fmt(a.bump_travel_m) + " m: expected more than " + fmt(needed) + " m");
+    }
+}
+
+// A tyre with a size designation: the file's wheel_radius_m must be the effective rolling radius
+// the size gives at the static load, R0 − δ/3 with δ = Fz/k_t (core/rolling_radius.hpp), within
+// rolling_radius_tolerance. The file keeps the radius (both models and every driver read it); the
+// size proves it.
+constexpr double rolling_radius_tolerance = 0.01; // 1 %: a size's R0 is nominal to a few mm
+void check_tyre_sizes(const Locator& at, const VehicleSettings& s) {
+    const std::vector<double> loads = core::static_axle_loads(s, kCheckGravity).total_n;
+    for (std::size_t i = 0; i < s.axles.size(); ++i) {
+        const AxleSettings& a = s.axles[i];
+        if (a.tyre.size.empty()) continue;
+        const std::string p = "axles[" + std::to_string(i + 1) + "].";
+        const core::TyreSize size = *core::parse_tyre_size(a.tyre.size).size;
+        const double r0 = size.unloaded_radius_m();
+        const double load = loads[i] / a.wheel_count;
+        const double re = core::effective_rolling_radius_m(r0, core::tyre_deflection_m(load, a.tyre.radial_stiffness_n_per_m));
+        if (std::abs(a.wheel_radius_m - re) > rolling_radius_tolerance * re)
+            at.fail(p + "wheel_radius_m",
+                    "value " + fmt(a.wheel_radius_m) + " m is not the rolling radius of tyre.size \"" + a.tyre.size +
+                        "\" (unloaded " + fmt(r0) + " m, effective " + fmt(re) + " m at the static load " + fmt(load) +
+                        " N): expected " + fmt(re) + " m within 1 %");
     }
 }
 
@@ -690,6 +726,7 @@ void check_rules(const VehicleSettings& s, const Locator& at, double step_s) {
                                             " m² exceeds width × height " + fmt(b.width_m * b.height_m) +
                                             " m²: expected at most the bounding rectangle (typically 0.8-0.85 of it)");
     check_spring_lengths(at, s);
+    check_tyre_sizes(at, s);
     check_step_limits(s, at, step_s);
     if (!s.is_trailer()) check_steering_geometry(at, s); // after the lock angle and Ackermann ranges
 }
@@ -825,9 +862,21 @@ void summarise_magic_formula(TyreSettings& t) {
     t.load_sensitivity = std::clamp(2.0 * (1.0 - model->peak_friction(1.5 * fz0).lateral / peak.lateral), 0.0, 1.0);
 }
 
+// The tyre's radial spring and its size designation: the same keys for either force model.
+void tyre_radial_keys(io::TableReader& r, Locator& at, TyreSettings& t) {
+    if (r.has("radial_stiffness_n_per_m")) t.radial_stiffness_n_per_m = number(r, at, "radial_stiffness_n_per_m");
+    if (r.has("radial_damping_n_s_per_m")) t.radial_damping_n_s_per_m = number(r, at, "radial_damping_n_s_per_m");
+    if (r.has("size")) {
+        t.size = text(r, at, "size");
+        const core::TyreSizeResult parsed = core::parse_tyre_size(t.size);
+        if (!parsed.size) r.fail("size", "\"" + t.size + "\" is not a tyre size designation: " + parsed.error);
+    }
+}
+
 TyreSettings tyre(io::TableReader& axle, Locator& at) {
     io::TableReader r = axle.table("tyre");
     TyreSettings t;
+    tyre_radial_keys(r, at, t);
     const std::string model = r.has("model") ? r.choice("model", {"slip_curve", "magic_formula"}) : "slip_curve";
     if (model == "magic_formula") {
         t.model = TyreModelKind::magic_formula;

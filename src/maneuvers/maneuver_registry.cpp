@@ -30,6 +30,11 @@ const std::vector<ManeuverKind>& towing_maneuvers() {
     return kinds;
 }
 
+const std::vector<ManeuverKind>& drivetrain_maneuvers() {
+    static const std::vector<ManeuverKind> kinds = {ManeuverKind::gearspeeds};
+    return kinds;
+}
+
 const char* maneuver_name(ManeuverKind kind) {
     switch (kind) {
     case ManeuverKind::accel: return "accel";
@@ -43,13 +48,15 @@ const char* maneuver_name(ManeuverKind kind) {
     case ManeuverKind::jturn: return "jturn";
     case ManeuverKind::barrier: return "barrier";
     case ManeuverKind::snaking: return "snaking";
+    case ManeuverKind::gearspeeds: return "gearspeeds";
     }
     return "?";
 }
 
 ManeuverKind parse_maneuver(const std::string& name) {
     std::string names;
-    for (const auto* list : {&all_maneuvers(), &rollover_maneuvers(), &crash_maneuvers(), &towing_maneuvers()})
+    for (const auto* list : {&all_maneuvers(), &rollover_maneuvers(), &crash_maneuvers(), &towing_maneuvers(),
+                             &drivetrain_maneuvers()})
         for (ManeuverKind k : *list) {
             if (name == maneuver_name(k)) return k;
             names += std::string(names.empty() ? "" : ", ") + maneuver_name(k);
@@ -60,6 +67,12 @@ ManeuverKind parse_maneuver(const std::string& name) {
 std::optional<double> ManeuverResult::metric(const std::string& name) const {
     for (const ManeuverMetric& m : metrics)
         if (m.name == name) return m.value;
+    return std::nullopt;
+}
+
+std::optional<std::vector<double>> ManeuverResult::metric_array(const std::string& name) const {
+    for (const ManeuverArrayMetric& m : array_metrics)
+        if (m.name == name) return m.values;
     return std::nullopt;
 }
 
@@ -94,6 +107,7 @@ ManeuverResult run_maneuver(ManeuverKind kind, const VehicleSettings& vehicle, c
     case ManeuverKind::jturn: r = run_jturn(vehicle, options); break;
     case ManeuverKind::snaking: r = run_snaking(vehicle, options); break;
     case ManeuverKind::barrier: r = run_barrier(vehicle, options); break;
+    case ManeuverKind::gearspeeds: r = run_gearspeeds(vehicle, options); break;
     }
     r.kind = kind;
     r.vehicle = vehicle.name;

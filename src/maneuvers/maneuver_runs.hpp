@@ -3,6 +3,7 @@
 
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "vde/maneuvers.hpp"
 
@@ -19,12 +20,17 @@ ManeuverResult run_tilttable(const VehicleSettings& vehicle, const ManeuverOptio
 ManeuverResult run_jturn(const VehicleSettings& vehicle, const ManeuverOptions& options);
 ManeuverResult run_barrier(const VehicleSettings& vehicle, const ManeuverOptions& options);
 ManeuverResult run_snaking(const VehicleSettings& vehicle, const ManeuverOptions& options); // needs options.trailer
+ManeuverResult run_gearspeeds(const VehicleSettings& vehicle, const ManeuverOptions& options);
 
 // A metric the run did not reach (a speed the car never got to) is NaN; JSON prints it as null.
 inline constexpr double not_reached = std::numeric_limits<double>::quiet_NaN();
 
 inline void add_metric(ManeuverResult& r, std::string name, double value) {
     r.metrics.push_back({std::move(name), value});
+}
+
+inline void add_metric_array(ManeuverResult& r, std::string name, std::vector<double> values) {
+    r.array_metrics.push_back({std::move(name), std::move(values)});
 }
 
 // Where a sampled signal crosses a level between two steps, by linear interpolation: the time of

@@ -6,6 +6,7 @@
 #include <utility>
 #include <numbers>
 
+#include "core/rolling_radius.hpp"
 #include "core/static_loads.hpp"
 #include "ode/ode_context.hpp"
 #include "ode/phase_timer.hpp"
@@ -58,6 +59,9 @@ struct OdeVehicle::Wheel {
     double steer = 0.0;
     double inertia = 0.0;       // spin inertia, kg·m²
     double mu_long = 0.0;       // the tyre contact's longitudinal friction coefficient, the last step it touched
+    // The contact disk's radius: the file's radius for a rigid tyre; for a compliant one the free
+    // radius R0 whose effective rolling radius R0 − δ/3 at the static load is the file's, m
+    double free_radius_m = 0.0;
     int surface = -1;           // under the contact (or the wheel, off the ground), core/surface_lookup.hpp
     SurfaceClass surface_class = SurfaceClass::asphalt;
 };
@@ -113,7 +117,23 @@ OdeVehicle::OdeVehicle(const VehicleSettings& settings, const StepEnvironment& e
     dQMultiply0(q, qzy, qx);
     dMatrix3 Rode;
     dRfromQ(Rode, q);
-    const Vec3 origin{pose.position.x, pose.position.y, h_front + pose.position.z};
+    // A compliant tyre stands δ_s = Fz/k_t below its free radius, which is δ_s/3 above the rolling
+    // radius the design heights are built on: lowering the car by the wheels' mean 2δ_s/3 sets it
+    // down on its tyres at rest instead of dropping it onto them (about 10 mm for the Corvette).
+    double tyre_sink_m = 0.0;
+    {
+        const core::AxleLoads at_rest = core::static_axle_loads(settings_, g);
+        int wheels = 0;
+        for (std::size_t k = 0; k < settings_.axles.size(); ++k) {
+            const AxleSettings& a = settings_.axles[k];
+            wheels += a.wheel_count;
+            if (a.tyre.radial_stiffness_n_per_m > 0.0)
+                tyre_sink_m += a.wheel_count * (2.0 / 3.0) *
+                               core::tyre_deflection_m(at_rest.total_n[k] / a.wheel_count, a.tyre.radial_stiffness_n_per_m);
+        }
+        tyre_sink_m /= wheels;
+    }
+    const Vec3 origin{pose.position.x, pose.position.y, h_front + pose.position.z - tyre_sink_m};
     auto to_world = [&](const Vec3& local) { return origin + rotate(Rode, local); };
 
     space_ = dSimpleSpaceCreate(parent);
@@ -167,6 +187,12 @@ OdeVehicle::OdeVehicle(const VehicleSettings& settings, const StepEnvironment& e
         w->static_load_n = loads.total_n[info.axle] / a.wheel_count;
         w->load_n = w->static_load_n;
         w->design_sag_m = corner / a.spring_rate_n_per_m;
+        // The file's wheel radius is the rolling radius at the static load (docs/vehicle-format.md);
+        // a compliant tyre's disk is the free radius that rolls on it.
+        w->free_radius_m = a.tyre.radial_stiffness_n_per_m > 0.0
+                               ? core::unloaded_radius_for_rolling_radius_m(
+                                     a.wheel_radius_m, core::tyre_deflection_m(w->static_load_n, a.tyre.radial_stiffness_n_per_m))
+                               : a.wheel_radius_m;
 
         w->body = dBodyCreate(env.world);
         // A cylinder's transverse inertia, with the file's spin inertia about the axle (body y).
@@ -180,7 +206,7 @@ OdeVehicle::OdeVehicle(const VehicleSettings& settings, const StepEnvironment& e
         dBodySetAutoDisableFlag(w->body, 0);
         // dBodySetFiniteRotationAxis is broken in 0.16.2 (ode-facts); plain infinitesimal mode.
 
-        w->geom = dCreateCylinder(space_, a.wheel_radius_m, a.wheel_width_m);
+        w->geom = dCreateCylinder(space_, w->free_radius_m, a.wheel_width_m);
         dGeomSetBody(w->geom, w->body);
         tags_[1 + static_cast<std::size_t>(i)] = {ContactOther::vehicle, index, i};
         dGeomSetData(w->geom, &tags_[1 + static_cast<std::size_t>(i)]);
@@ -406,7 +432,7 @@ void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
         const Vec3 centre = to_vec(dBodyGetPosition(w.body));
         const Vec3 axle_dir = body_axis(w.body, 1);
         // A flat tyre rolls lower on its rim (core/damage.hpp); x − 0 leaves an intact one's radius exact.
-        const double rolling_radius = axle(i).wheel_radius_m - core_->damage().radius_loss_m(i);
+        const double rolling_radius = w.free_radius_m - core_->damage().radius_loss_m(i);
         const core::HeightGrid* grid = env.terrain->grid();
         auto contact = grid ? find_wheel_contact_on_grid(*grid, w.geom, env.terrain->geom(), centre, axle_dir, rolling_radius)
                             : find_wheel_contact(w.geom, env.terrain->geom(), centre, axle_dir, rolling_radius);
@@ -451,9 +477,12 @@ void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
         const double vy = dot(vc, w.lateral);
         // Rolling is about the wheel's own rotation in space, not relative to a pitching body.
         const double omega = dot(to_vec(dBodyGetAngularVel(w.body)), axle_dir);
-        // The tyre rolls on the distance from hub to contact, which the stiff contact's resting
-        // penetration (about the surface layer) shortens a little.
-        const double radius = rolling_radius - contact->depth;
+        // A rigid tyre rolls on the distance from hub to contact, which the stiff contact's resting
+        // penetration (about the surface layer) shortens a little. A compliant one rolls on its
+        // effective radius R0 − δ/3 (core/rolling_radius.hpp), the contact's depth being its deflection.
+        const double k_t = axle(i).tyre.radial_stiffness_n_per_m;
+        const double radius = k_t > 0.0 ? core::effective_rolling_radius_m(rolling_radius, contact->depth)
+                                        : rolling_radius - contact->depth;
         w.slip_ratio = (omega * radius - vx) / std::max(std::abs(vx), slip_speed_floor_m_s);
         w.slip_angle = -std::atan2(vy, std::max(std::abs(vx), 1e-9));
         if (std::abs(vx) < 1e-9 && std::abs(vy) < 1e-9) w.slip_angle = 0.0;
@@ -474,9 +503,19 @@ void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
         // friction, so a parked car does not creep.
         c.surface.slip1 = speed / tyre.longitudinal_stiffness(load);
         c.surface.slip2 = speed / tyre.cornering_stiffness(load);
-        c.surface.soft_erp = contact_erp;
-        c.surface.soft_cfm = contact_cfm;
-        set_dvec(c.geom.pos, contact->position);
+        if (k_t > 0.0) {
+            // The contact is the tyre's radial spring (ode/wheel_contact.hpp: past the contact cap).
+            set_tyre_normal_row(c.surface, contact->depth, k_t, axle(i).tyre.radial_damping_n_s_per_m, env.step_s);
+            // ODE rolls a wheel on the distance from its centre to the contact point, so a point on
+            // the road surface would roll it on the loaded radius R0 − δ, 4 % small for the Mini.
+            // The friction rows act R_e from the centre instead (2δ/3 below the surface), so the
+            // wheel rolls on its effective radius, as the slip above measures it.
+            set_dvec(c.geom.pos, contact->position + ((rolling_radius - contact->depth) - radius) * n);
+        } else {
+            c.surface.soft_erp = contact_erp;
+            c.surface.soft_cfm = contact_cfm;
+            set_dvec(c.geom.pos, contact->position);
+        }
         set_dvec(c.geom.normal, n);
         set_dvec(c.fdir1, w.forward);
         c.geom.depth = contact->depth;

@@ -1,9 +1,11 @@
 #include "ode/wheel_contact.hpp"
 
+#include <algorithm>
 #include <array>
 #include <mutex>
 
 #include "ode/ode_context.hpp"
+#include "ode/suspension_mapping.hpp"
 #include "ode/vec_math.hpp"
 
 namespace vde::ode {
@@ -116,6 +118,21 @@ std::optional<WheelContact> find_wheel_contact_on_grid(const core::HeightGrid& g
     // No face under the tyre holds its lowest point deeper than the face: it is just clear of the
     // ground, or over an edge or a cliff lip, where the collider's own contact is the honest one.
     return find_wheel_contact(wheel_geom, terrain_geom, centre, axle, radius);
+}
+
+void set_tyre_normal_row(dSurfaceParameters& surface, double depth_m, double k, double c, double h) {
+    const ErpCfm p = spring_damper_to_erp_cfm(k, c, h);
+    // Soft ERP must be set to 0, not left out: without the flag ODE uses the world's ERP.
+    surface.mode |= dContactSoftERP | dContactSoftCFM | dContactMotionN | dContactBounce;
+    surface.soft_erp = 0.0;
+    surface.soft_cfm = p.cfm;
+    surface.motionN = p.erp * std::max(0.0, depth_m) / h;
+    surface.bounce = 0.0;     // no restitution: newc = motionN exactly
+    surface.bounce_vel = 0.0; // whenever the contact closes, or opens slower than motionN
+}
+
+bool spring_push_capped(const dSurfaceParameters& surface, double opening_speed_m_s, double max_vel) {
+    return surface.motionN > max_vel && opening_speed_m_s >= surface.motionN;
 }
 
 } // namespace vde::ode

@@ -20,7 +20,8 @@
 
 namespace vde {
 
-enum class ManeuverKind { accel, topspeed, brake, skidpad, coastdown, stepsteer, lanechange, tilttable, jturn, barrier, snaking };
+enum class ManeuverKind { accel, topspeed, brake, skidpad, coastdown, stepsteer, lanechange, tilttable, jturn, barrier, snaking,
+                          gearspeeds };
 
 // The performance and handling maneuvers, in the order of the issue's table: the ones `vde validate`
 // runs against published road-test figures.
@@ -32,6 +33,8 @@ const std::vector<ManeuverKind>& rollover_maneuvers();
 const std::vector<ManeuverKind>& crash_maneuvers();
 // The towing maneuvers (issue 10): snaking, a car with ManeuverOptions::trailer. ODE only.
 const std::vector<ManeuverKind>& towing_maneuvers();
+// The drivetrain maneuvers (issue 15): gearspeeds, the speed at the rev limiter in each gear.
+const std::vector<ManeuverKind>& drivetrain_maneuvers();
 const char* maneuver_name(ManeuverKind kind);
 // "accel" -> ManeuverKind::accel (any maneuver of either list); throws std::invalid_argument naming the valid names otherwise.
 ManeuverKind parse_maneuver(const std::string& name);
@@ -62,6 +65,12 @@ struct ManeuverMetric {
     double value = 0.0;
 };
 
+// A metric with one value per item, e.g. per forward gear ("gear_speeds_kmh"); NaN where not reached.
+struct ManeuverArrayMetric {
+    std::string name; // with its unit in the name
+    std::vector<double> values;
+};
+
 // One attempt of a maneuver run at several speeds (the lane change).
 struct ManeuverRun {
     double speed_kmh = 0.0; // entry speed, km/h
@@ -74,11 +83,13 @@ struct ManeuverResult {
     std::string vehicle; // the vehicle's name
     Model model = Model::ode;
     std::vector<ManeuverMetric> metrics; // in a fixed order per maneuver
+    std::vector<ManeuverArrayMetric> array_metrics; // in a fixed order per maneuver; most have none
     std::vector<ManeuverRun> runs;       // empty unless the maneuver runs a speed ladder
     std::vector<std::string> notes;      // how the result came about (launch chosen, gear, ...)
     double simulated_s = 0.0;            // total simulated time over all runs, s
 
     std::optional<double> metric(const std::string& name) const;
+    std::optional<std::vector<double>> metric_array(const std::string& name) const;
 };
 
 // The flat, level, dry test track: an infinite plane, ISA sea-level air (1.225 kg/m³), g 9.81 m/s².

@@ -72,6 +72,15 @@ struct TyreSettings {
     // Pneumatic trail at zero slip: a third of the contact patch's half length in the brush model,
     // which sets the aligning moment. Optional (0: no aligning moment), m
     double pneumatic_trail_m = 0.0;
+    // The tyre as a radial spring and damper between rim and road, in series with the suspension
+    // (ride rate = series(wheel rate, this); wheel hop at sqrt((k_s + k_t)/m_unsprung)). Optional
+    // (0: a rigid tyre, the contact as stiff as the solver makes it), N/m
+    double radial_stiffness_n_per_m = 0.0;
+    double radial_damping_n_s_per_m = 0.0; // the tyre's own radial damping, optional (0: none), N·s/m
+    // The sidewall size designation ("175/65 R15"); optional (empty: none). With it the loader checks
+    // wheel_radius_m against the effective rolling radius the size and the static load give
+    // (core/tyre_size.hpp, core/rolling_radius.hpp).
+    std::string size;
 };
 
 // A differential between two outputs: an axle's left and right wheels, or two branches of the
