@@ -311,7 +311,7 @@ void suspension_experiment(Context& c) {
     {
         const Oscillator& o = corner[0];
         const auto be10 = backward_euler_equivalent(o, 0.010), be1 = backward_euler_equivalent(o, 0.001);
-        char t[2800];
+        char t[3400];
         std::snprintf(
             t, sizeof t,
             "**Static sag** is exact in both models: ODE's hinge2 suspension row is softened with ERP = h·k/(h·k + c), "
@@ -336,7 +336,11 @@ void suspension_experiment(Context& c) {
             "against the two-mass quarter car, m_s·m_u·s⁴ + … + k_s·k_t = 0 solved for its body root and mapped "
             "through backward Euler's z = 1/(1 − h·s); the analytic column is that body root continuous. The ride "
             "rate is k_s·k_t/(k_s + k_t) on the rig and in the analytic quarter car, and the wheel hops near "
-            "√((k_s + k_t)/m_u)/2π (rows at the end).",
+            "√((k_s + k_t)/m_u)/2π (rows at the end). These tyre references are independent of the code they "
+            "check: the series rate, the hop formula and the quartic are computed in this experiment from the "
+            "file's masses, rates and lever arms alone, not from the ODE rig, the analytic quarter car or "
+            "analytic::CarGeometry; the whole-car rows above take the sprung corner mass from analytic::CarGeometry, "
+            "as the rest of this experiment does, so that mass is shared with the analytic model.",
             o.natural_hz(), o.damping_ratio(), be10.natural_hz, be10.damping_ratio, be1.natural_hz, be1.damping_ratio,
             2.0 * 3.14159265358979 * o.natural_hz() * 0.010);
         c.explain(t);
