@@ -16,15 +16,21 @@
 
 namespace vde::ode {
 
-// c.geom.depth must be set. erp, cfm: the spring-damper's (suspension_mapping.hpp); the depth
-// inside the world's surface layer is not corrected, as for any other contact.
+// The row's softness is the spring-damper's erp and cfm (suspension_mapping.hpp); the push is
+// erp·depth/h for the depth to correct, m.
+inline void set_uncapped_spring(dSurfaceParameters& surface, double erp, double cfm, double depth_m, double step_s) {
+    surface.mode |= dContactSoftERP | dContactSoftCFM | dContactBounce | dContactMotionN;
+    surface.soft_erp = 0.0; // set, not left out: without the flag ODE uses the world's ERP
+    surface.soft_cfm = cfm;
+    surface.bounce = 0.0;     // no restitution: a closing contact's rhs is motionN exactly
+    surface.bounce_vel = 0.0;
+    surface.motionN = erp / step_s * std::max(0.0, depth_m);
+}
+
+// A contact whose depth is set; the depth inside the world's surface layer is not corrected, as
+// for any other contact.
 inline void set_uncapped_spring_contact(dContact& c, double erp, double cfm, double step_s, double surface_layer_m) {
-    c.surface.mode |= dContactSoftERP | dContactSoftCFM | dContactBounce | dContactMotionN;
-    c.surface.soft_erp = 0.0;
-    c.surface.soft_cfm = cfm;
-    c.surface.bounce = 0.0;
-    c.surface.bounce_vel = 0.0;
-    c.surface.motionN = erp / step_s * std::max(0.0, c.geom.depth - surface_layer_m);
+    set_uncapped_spring(c.surface, erp, cfm, c.geom.depth - surface_layer_m, step_s);
 }
 
 } // namespace vde::ode
