@@ -175,7 +175,7 @@ TEST_P(VariableRatioTurn, BothModelsSteerTheClosedFormAngleAndFeelTheLocalRatio)
     steer /= n;
     ay /= n;
     // The analytic car reports the angle it was asked for; the ODE car its hinge's measured angle,
-    // which drifts under load by up to 0.14° at a 2 ms step (/work/shared/notes/ode-facts.md) —
+    // which drifts under load by up to 0.14° at a 2 ms step (the ODE facts of docs/physics.md) —
     // still a third of the 0.37° between δ(θ) and the constant ratio's angle here.
     const double tolerance = GetParam() == Model::analytic ? 1e-12 : 0.14 * deg;
     EXPECT_NEAR(steer, r.road(theta), tolerance) << "inner wheel against δ(θ)";

@@ -27,6 +27,26 @@ double deflection(dJointID j) {
 }
 } // namespace
 
+namespace {
+// The car's suspension on the rig: a hinge2 whose axis 1 (vertical) is the spring-damper, its
+// steering locked by the stops as on an unsteered wheel, anchored at height anchor_z_m.
+dJointID suspension_joint(dWorldID world, dBodyID body, dBodyID wheel, double anchor_z_m, double k_n_per_m,
+                          double c_n_s_per_m, double h_s) {
+    dJointID j = dJointCreateHinge2(world, nullptr);
+    dJointAttach(j, body, wheel);
+    dJointSetHinge2Anchor(j, 0, 0, anchor_z_m);
+    const dReal ax1[3] = {0, 0, 1}, ax2[3] = {0, 1, 0};
+    dJointSetHinge2Axes(j, ax1, ax2);
+    const ode::ErpCfm s = ode::spring_damper_to_erp_cfm(k_n_per_m, c_n_s_per_m, h_s);
+    dJointSetHinge2Param(j, dParamSuspensionERP, s.erp);
+    dJointSetHinge2Param(j, dParamSuspensionCFM, s.cfm);
+    dJointSetHinge2Param(j, dParamLoStop, 0.0);
+    dJointSetHinge2Param(j, dParamHiStop, 0.0);
+    dJointSetHinge2Param(j, dParamStopERP, steer_stop_erp);
+    return j;
+}
+} // namespace
+
 RigDrop ode_quarter_car_drop(const Oscillator& corner, double g, double h, int steps) {
     ode::ensure_ode_initialised();
     dWorldID world = dWorldCreate();
@@ -50,17 +70,7 @@ RigDrop ode_quarter_car_drop(const Oscillator& corner, double g, double h, int s
     dBodySetMass(body, &bm);
     dBodySetPosition(body, 0, 0, 0);
 
-    dJointID j = dJointCreateHinge2(world, nullptr);
-    dJointAttach(j, body, wheel);
-    dJointSetHinge2Anchor(j, 0, 0, 0);
-    const dReal ax1[3] = {0, 0, 1}, ax2[3] = {0, 1, 0};
-    dJointSetHinge2Axes(j, ax1, ax2);
-    const ode::ErpCfm s = ode::spring_damper_to_erp_cfm(corner.spring_n_per_m, corner.damper_n_s_per_m, h);
-    dJointSetHinge2Param(j, dParamSuspensionERP, s.erp);
-    dJointSetHinge2Param(j, dParamSuspensionCFM, s.cfm);
-    dJointSetHinge2Param(j, dParamLoStop, 0.0);
-    dJointSetHinge2Param(j, dParamHiStop, 0.0);
-    dJointSetHinge2Param(j, dParamStopERP, steer_stop_erp);
+    dJointID j = suspension_joint(world, body, wheel, 0.0, corner.spring_n_per_m, corner.damper_n_s_per_m, h);
 
     RigDrop out;
     out.step_s = h;
@@ -107,17 +117,7 @@ RigTyreRun ode_quarter_car_on_tyre(const QuarterCarTyre& q, double g, double h, 
     // spring unloaded, then lift the wheel to its static place, preloading the spring by m_s·g.
     const double wheel_z = wheel_static + lift + wheel_offset;
     dBodySetPosition(wheel, 0, 0, wheel_z - spring_sag);
-    dJointID j = dJointCreateHinge2(world, nullptr);
-    dJointAttach(j, body, wheel);
-    dJointSetHinge2Anchor(j, 0, 0, wheel_z - spring_sag);
-    const dReal ax1[3] = {0, 0, 1}, ax2[3] = {0, 1, 0};
-    dJointSetHinge2Axes(j, ax1, ax2);
-    const ode::ErpCfm s = ode::spring_damper_to_erp_cfm(q.spring_n_per_m, q.damper_n_s_per_m, h);
-    dJointSetHinge2Param(j, dParamSuspensionERP, s.erp);
-    dJointSetHinge2Param(j, dParamSuspensionCFM, s.cfm);
-    dJointSetHinge2Param(j, dParamLoStop, 0.0);
-    dJointSetHinge2Param(j, dParamHiStop, 0.0);
-    dJointSetHinge2Param(j, dParamStopERP, steer_stop_erp);
+    dJointID j = suspension_joint(world, body, wheel, wheel_z - spring_sag, q.spring_n_per_m, q.damper_n_s_per_m, h);
     dBodySetPosition(wheel, 0, 0, wheel_z);
 
     RigTyreRun out;

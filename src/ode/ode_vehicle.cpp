@@ -72,6 +72,7 @@ struct OdeVehicle::Wheel {
     double grip_scale = 1.0;    // the surface's and the damage's grip factor at the contact
     double disk_radius_m = 0.0; // this step's contact disk: the free radius less any flat tyre's loss, m
     double roll_radius_m = 0.0; // the radius the tyre rolls on this step, as the slip ratio measures it, m
+    double forward_speed_m_s = 0.0; // the wheel centre's speed along `forward` this step, m/s
 };
 
 OdeVehicle::OdeVehicle(const VehicleSettings& settings, const StepEnvironment& env, dSpaceID parent,
@@ -500,6 +501,7 @@ void OdeVehicle::sense_tyre_contacts(const StepEnvironment& env) {
         const double k_t = axle(i).tyre.radial_stiffness_n_per_m;
         const double radius = k_t > 0.0 ? core::effective_rolling_radius_m(rolling_radius, contact->depth)
                                         : rolling_radius - contact->depth;
+        w.forward_speed_m_s = vx;
         w.disk_radius_m = rolling_radius;
         w.roll_radius_m = radius;
         w.slip_ratio = (omega * radius - vx) / std::max(std::abs(vx), slip_speed_floor_m_s);
@@ -516,7 +518,7 @@ void OdeVehicle::add_tyre_contacts(const StepEnvironment& env) {
         const WheelContact* contact = &*w.contact;
         const Vec3& n = w.contact_normal;
         const double scale = w.grip_scale;
-        const double speed = std::abs(dot(to_vec(dBodyGetLinearVel(w.body)), w.forward));
+        const double speed = std::abs(w.forward_speed_m_s);
         const core::TyreModel& tyre = core_->tyre(i);
         const double load = std::max(w.load_n, min_load_share * w.static_load_n);
         const core::FrictionLimits lim = tyre.limits(w.slip_ratio, w.slip_angle, load);
